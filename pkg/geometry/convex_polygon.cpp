@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: MIT
+#include "geometry/convex_polygon.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "core/errors.hpp"
+
+namespace capnmm {
+
+Real signedArea(const std::vector<Vec2>& ring) {
+  Real a = 0;
+  for (std::size_t i = 0, n = ring.size(); i < n; ++i) a += cross(ring[i], ring[(i + 1) % n]);
+  return 0.5 * a;
+}
+
+namespace {
+
+// Diagonal of the bounding box: the length scale for relative tolerances.
+Real lengthScale(const std::vector<Vec2>& v) {
+  Vec2 lo = v[0], hi = v[0];
+  for (const auto& p : v) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  return (hi - lo).norm();
+}
+
+// Removes repeated points and vertices collinear with their neighbours (relative tolerance).
+std::vector<Vec2> simplified(std::vector<Vec2> v, Real tol) {
+  bool changed = true;
+  while (changed && v.size() >= 3) {
+    changed = false;
+    for (std::size_t i = 0; i < v.size() && v.size() >= 3; ++i) {
+      const std::size_t n = v.size();
+      const Vec2& a = v[(i + n - 1) % n];
+      const Vec2& b = v[i];
+      const Vec2& c = v[(i + 1) % n];
+      const bool repeated = (b - a).norm() <= tol;
+      const bool collinear =
+          std::abs(cross(b - a, c - b)) <= tol * (c - a).norm() && (b - a).dot(c - b) > 0;
+      if (repeated || collinear) {
+        v.erase(v.begin() + static_cast<long>(i));
+        changed = true;
+        break;
+      }
+    }
+  }
+  return v;
+}
+
+bool segmentsProperlyCross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const Real d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+  const Real d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 &&
+         d4 != 0;
+}
+
+}  // namespace
+
+ConvexPolygon::ConvexPolygon(std::vector<Vec2> v, const std::string& label) {
+  if (v.size() < 3)
+    throw inputError(label, ": a polygon needs at least 3 vertices (got ", v.size(), ")");
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i].x()) || !std::isfinite(v[i].y()))
+      throw inputError(label, ": vertex ", i, " has a non-finite coordinate (", v[i].x(), ", ",
+                       v[i].y(), ")");
+  const Real scale = lengthScale(v);
+  if (!(scale > 0)) throw inputError(label, ": all vertices coincide");
+  const Real tol = 1e-12 * scale;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (std::size_t j = i + 2; j < v.size(); ++j) {
+      if (i == 0 && j + 1 == v.size()) continue;
+      if (segmentsProperlyCross(v[i], v[i + 1], v[j], v[(j + 1) % v.size()]))
+        throw inputError(label, ": polygon is not simple (edge ", i, " crosses edge ", j, ")");
+    }
+  if (signedArea(v) < 0) std::reverse(v.begin(), v.end());
+  v = simplified(std::move(v), tol);
+  if (v.size() < 3) throw inputError(label, ": polygon has fewer than 3 distinct vertices");
+  const Real a = signedArea(v);
+  if (!(a > 1e-12 * scale * scale))
+    throw inputError(label, ": polygon has zero area (", a, " m^2)");
+  for (std::size_t i = 0, n = v.size(); i < n; ++i) {
+    const Vec2 e1 = v[(i + 1) % n] - v[i], e2 = v[(i + 2) % n] - v[(i + 1) % n];
+    if (cross(e1, e2) <= 0)
+      throw inputError(label, ": polygon is not convex at vertex ", (i + 1) % n, " (",
+                       v[(i + 1) % n].x(), ", ", v[(i + 1) % n].y(), ")");
+  }
+  vertices_ = std::move(v);
+  const std::size_t n = vertices_.size();
+  area_ = signedArea(vertices_);
+  Vec2 c(0, 0);
+  aabb_ = {vertices_[0], vertices_[0]};
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& p = vertices_[i];
+    const Vec2& q = vertices_[(i + 1) % n];
+    const Vec2 e = q - p;
+    perimeter_ += e.norm();
+    normals_.push_back(perpRight(e).normalized());
+    c += (p + q) * cross(p, q);
+    aabb_.lo = aabb_.lo.cwiseMin(p);
+    aabb_.hi = aabb_.hi.cwiseMax(p);
+  }
+  centroid_ = c / (6 * area_);
+}
+
+bool ConvexPolygon::containsStrictly(const Vec2& p, Real tol) const {
+  for (std::size_t i = 0; i < vertices_.size(); ++i)
+    if (normals_[i].dot(p - vertices_[i]) > -tol) return false;
+  return true;
+}
+
+Vec2 ConvexPolygon::closestBoundaryPoint(const Vec2& p) const {
+  Real best = std::numeric_limits<Real>::infinity();
+  Vec2 bestPoint = vertices_[0];
+  for (std::size_t i = 0, n = vertices_.size(); i < n; ++i) {
+    const Vec2& a = vertices_[i];
+    const Vec2 e = vertices_[(i + 1) % n] - a;
+    const Real t = std::clamp((p - a).dot(e) / e.squaredNorm(), Real(0), Real(1));
+    const Vec2 q = a + t * e;
+    const Real d = (p - q).squaredNorm();
+    if (d < best) best = d, bestPoint = q;
+  }
+  return bestPoint;
+}
+
+Real ConvexPolygon::signedDistance(const Vec2& p) const {
+  Real maxPlane = -std::numeric_limits<Real>::infinity();
+  for (std::size_t i = 0; i < vertices_.size(); ++i)
+    maxPlane = std::max(maxPlane, normals_[i].dot(p - vertices_[i]));
+  if (maxPlane <= 0) return maxPlane;
+  return (p - closestBoundaryPoint(p)).norm();
+}
+
+Real intersectionArea(const ConvexPolygon& a, const ConvexPolygon& b) {
+  if (!a.aabb().overlaps(b.aabb())) return 0;
+  std::vector<Vec2> out = a.vertices();
+  for (std::size_t i = 0; i < b.size() && !out.empty(); ++i) {
+    const Vec2& p = b.vertex(i);
+    const Vec2& n = b.normal(i);
+    std::vector<Vec2> next;
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      const Vec2& s = out[k];
+      const Vec2& e = out[(k + 1) % out.size()];
+      const Real ds = n.dot(s - p), de = n.dot(e - p);
+      if (ds <= 0) next.push_back(s);
+      if ((ds < 0) != (de < 0) && ds != de) next.push_back(s + (e - s) * (ds / (ds - de)));
+    }
+    out.swap(next);
+  }
+  return out.size() >= 3 ? std::abs(signedArea(out)) : 0;
+}
+
+}  // namespace capnmm

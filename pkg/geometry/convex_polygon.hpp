@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+// convex_polygon.hpp: a validated convex polygon (anticlockwise vertices) and its measures.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/math.hpp"
+
+namespace capnmm {
+
+/// Axis-aligned bounding box.
+struct Aabb {
+  Vec2 lo{0, 0}, hi{0, 0};
+  bool overlaps(const Aabb& o) const {
+    return lo.x() <= o.hi.x() && o.lo.x() <= hi.x() && lo.y() <= o.hi.y() && o.lo.y() <= hi.y();
+  }
+  Aabb inflated(Real d) const { return {lo - Vec2(d, d), hi + Vec2(d, d)}; }
+};
+
+/// Convex polygon with anticlockwise, distinct, strictly convex vertices [m].
+class ConvexPolygon {
+ public:
+  /// Validates and normalises `vertices`; throws InputError naming `label` on bad input.
+  /// Accepts either orientation, drops repeated and collinear vertices.
+  ConvexPolygon(std::vector<Vec2> vertices, const std::string& label);
+
+  const std::vector<Vec2>& vertices() const { return vertices_; }
+  std::size_t size() const { return vertices_.size(); }
+  const Vec2& vertex(std::size_t i) const { return vertices_[i % vertices_.size()]; }
+  /// Outward unit normal of edge i (from vertex i to vertex i+1).
+  const Vec2& normal(std::size_t i) const { return normals_[i % normals_.size()]; }
+
+  Real area() const { return area_; }            ///< [m^2]
+  Real perimeter() const { return perimeter_; }  ///< [m]
+  const Vec2& centroid() const { return centroid_; }
+  const Aabb& aabb() const { return aabb_; }
+
+  /// True if p is strictly inside, farther than tol from the boundary.
+  bool containsStrictly(const Vec2& p, Real tol) const;
+  /// Signed distance: negative inside, positive outside (exact Euclidean outside).
+  Real signedDistance(const Vec2& p) const;
+  /// Closest boundary point to p.
+  Vec2 closestBoundaryPoint(const Vec2& p) const;
+
+ private:
+  std::vector<Vec2> vertices_;
+  std::vector<Vec2> normals_;
+  Real area_ = 0, perimeter_ = 0;
+  Vec2 centroid_{0, 0};
+  Aabb aabb_;
+};
+
+/// Area of the intersection of two convex polygons (Sutherland-Hodgman clip) [m^2].
+Real intersectionArea(const ConvexPolygon& a, const ConvexPolygon& b);
+
+/// Signed area of a closed polyline (positive when anticlockwise) [m^2].
+Real signedArea(const std::vector<Vec2>& ring);
+
+}  // namespace capnmm
