@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: MIT
+#include "capillary/bridge_region.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "geometry/circle_geometry.hpp"
+
+namespace capnmm {
+
+namespace {
+
+// Closest points between a vertex of `p` and the edges of `q` (one direction of the search).
+void closestVertexEdge(const ConvexPolygon& p, const BoundaryWalk& pw, const ConvexPolygon& q,
+                       const BoundaryWalk& qw, bool pIsFirst, Real& best, NeckPoint& out) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2& v = p.vertex(i);
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      const Vec2 a = q.vertex(j), e = q.vertex(j + 1) - a;
+      const Real t = std::clamp((v - a).dot(e) / e.squaredNorm(), Real(0), Real(1));
+      const Vec2 c = a + t * e;
+      const Real d = (v - c).squaredNorm();
+      if (d < best) {
+        best = d;
+        const Real sv = pw.atVertex(i), sc = qw.atEdgePoint(j, c);
+        out = pIsFirst ? NeckPoint{v, c, sv, sc} : NeckPoint{c, v, sc, sv};
+      }
+    }
+  }
+}
+
+}  // namespace
+
+PairNeck computeNeck(const ConvexPolygon& first, const BoundaryWalk& firstWalk,
+                     const ConvexPolygon& second, const BoundaryWalk& secondWalk) {
+  PairNeck neck;
+  const Real tol = 1e-12 * (first.aabb().hi - first.aabb().lo).norm();
+  for (std::size_t i = 0; i < first.size(); ++i)
+    for (std::size_t j = 0; j < second.size(); ++j) {
+      const auto hits = intersectSegments(first.vertex(i), first.vertex(i + 1), second.vertex(j),
+                                          second.vertex(j + 1), 0.0);
+      for (const Vec2& x : hits) {
+        const bool seen =
+            std::any_of(neck.points.begin(), neck.points.end(),
+                        [&](const NeckPoint& p) { return (p.onFirst - x).norm() <= tol; });
+        if (!seen)
+          neck.points.push_back({x, x, firstWalk.atEdgePoint(i, x), secondWalk.atEdgePoint(j, x)});
+      }
+    }
+  if (neck.points.size() >= 2) {
+    neck.overlapping = true;
+    return neck;
+  }
+  neck.points.clear();
+  Real best = std::numeric_limits<Real>::infinity();
+  NeckPoint closest;
+  closestVertexEdge(first, firstWalk, second, secondWalk, true, best, closest);
+  closestVertexEdge(second, secondWalk, first, firstWalk, false, best, closest);
+  neck.points.push_back(closest);
+  neck.gap = std::sqrt(best);
+  return neck;
+}
+
+Meniscus makeMeniscus(int first, Real sFirst, const Vec2& pointFirst, int second, Real sSecond,
+                      const Vec2& pointSecond, const Vec2& centre, Real radius, Real arcStep) {
+  Meniscus m;
+  m.first = first;
+  m.second = second;
+  m.centre = centre;
+  m.radius = radius;
+  m.pointFirst = pointFirst;
+  m.pointSecond = pointSecond;
+  m.sFirst = sFirst;
+  m.sSecond = sSecond;
+  const Vec2 dF = pointFirst - centre, dS = pointSecond - centre;
+  m.startAngle = std::atan2(dF.y(), dF.x());
+  m.sweep = wrapTwoPi(m.startAngle - std::atan2(dS.y(), dS.x()));
+  const int samples = std::max(3, static_cast<int>(std::ceil(m.sweep / arcStep)));
+  for (int k = 1; k < samples; ++k)
+    m.arcSamples.push_back(centre + radius * unitAt(m.startAngle - m.sweep * k / samples));
+  return m;
+}
+
+namespace {
+
+void appendArc(Ring& ring, const Meniscus& m, Real arcStep) {
+  ring.push_back(m.pointFirst);
+  const auto arc = areaPreservingArcInterior(m.centre, m.radius, m.startAngle, m.sweep, arcStep);
+  ring.insert(ring.end(), arc.begin(), arc.end());
+  ring.push_back(m.pointSecond);
+}
+
+void appendClockwise(Ring& ring, const BoundaryWalk& walk, Real from, Real to) {
+  for (std::size_t v : walk.verticesClockwise(from, to)) ring.push_back(walk.vertex(v));
+}
+
+void finish(Bridge& b) {
+  b.box = {b.ring[0], b.ring[0]};
+  for (const Vec2& p : b.ring) b.box.lo = b.box.lo.cwiseMin(p), b.box.hi = b.box.hi.cwiseMax(p);
+}
+
+// The neck point reached first walking anticlockwise along F from F's contact; walking
+// clockwise along S from S's contact must reach the same one. Returns its index and distances.
+std::optional<std::size_t> nearestNeckPoint(const Meniscus& m, const BoundaryWalk& fw,
+                                            const BoundaryWalk& sw, const PairNeck& neck, Real& dF,
+                                            Real& dS) {
+  std::size_t pickF = 0, pickS = 0;
+  dF = dS = std::numeric_limits<Real>::infinity();
+  for (std::size_t k = 0; k < neck.points.size(); ++k) {
+    const Real f = fw.ccwDistance(m.sFirst, neck.points[k].sFirst);
+    const Real s = sw.ccwDistance(neck.points[k].sSecond, m.sSecond);
+    if (f < dF) dF = f, pickF = k;
+    if (s < dS) dS = s, pickS = k;
+  }
+  if (pickF != pickS) return std::nullopt;
+  return pickF;
+}
+
+}  // namespace
+
+Real distanceToNeck(const Meniscus& m, const BoundaryWalk& firstWalk,
+                    const BoundaryWalk& secondWalk, const PairNeck& neck) {
+  Real dF, dS;
+  if (!nearestNeckPoint(m, firstWalk, secondWalk, neck, dF, dS))
+    return std::numeric_limits<Real>::infinity();
+  return dF + dS;
+}
+
+std::optional<Bridge> halfBridge(const Meniscus& m, const BoundaryWalk& firstWalk,
+                                 const BoundaryWalk& secondWalk, const PairNeck& neck,
+                                 Real arcStep) {
+  Real dF, dS;
+  const auto pick = nearestNeckPoint(m, firstWalk, secondWalk, neck, dF, dS);
+  if (!pick || dF > 0.5 * firstWalk.perimeter() || dS > 0.5 * secondWalk.perimeter())
+    return std::nullopt;
+  const NeckPoint& n = neck.points[*pick];
+  Bridge b;
+  b.menisci.push_back(m);
+  b.wet = {{m.first, m.sFirst, dF}, {m.second, n.sSecond, dS}};
+  appendArc(b.ring, m, arcStep);
+  appendClockwise(b.ring, secondWalk, m.sSecond, n.sSecond);
+  b.ring.push_back(n.onSecond);
+  if ((n.onFirst - n.onSecond).squaredNorm() > 0) b.ring.push_back(n.onFirst);
+  appendClockwise(b.ring, firstWalk, n.sFirst, m.sFirst);
+  finish(b);
+  return b;
+}
+
+std::optional<Bridge> fullBridge(const Meniscus& m, const Meniscus& twin, const BoundaryWalk& walkA,
+                                 const BoundaryWalk& walkB, Real arcStep) {
+  // A is wet anticlockwise from m's first contact to twin's second; B from twin's first to m's
+  // second.
+  const Real wetA = walkA.ccwDistance(m.sFirst, twin.sSecond);
+  const Real wetB = walkB.ccwDistance(twin.sFirst, m.sSecond);
+  if (wetA > 0.5 * walkA.perimeter() || wetB > 0.5 * walkB.perimeter()) return std::nullopt;
+  Bridge b;
+  b.menisci = {m, twin};
+  b.wet = {{m.first, m.sFirst, wetA}, {twin.first, twin.sFirst, wetB}};
+  appendArc(b.ring, m, arcStep);
+  appendClockwise(b.ring, walkB, m.sSecond, twin.sFirst);
+  appendArc(b.ring, twin, arcStep);
+  appendClockwise(b.ring, walkA, twin.sSecond, m.sFirst);
+  if (signedArea(b.ring) <= 0) return std::nullopt;
+  finish(b);
+  return b;
+}
+
+}  // namespace capnmm

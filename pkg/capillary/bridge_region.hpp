@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+// bridge_region.hpp: menisci, and the water region ("bridge") they close between two bodies.
+//
+// A liquid bridge between bodies A and B is bounded by two menisci and the two wetted boundary
+// stretches between them. Where the bodies leave a gap, the full bridge is built from both
+// menisci. Where they touch or overlap slightly (penalty contact), the bridge splits at the neck
+// (the touching point, or the two crossing points of the boundaries) into two halves, each
+// closed by one meniscus; a half whose twin meniscus is blocked by a third body stands alone.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "capillary/capillary_types.hpp"
+#include "geometry/boundary_walk.hpp"
+
+namespace capnmm {
+
+/// Where two bodies meet: a point on each boundary, with its boundary parameters.
+struct NeckPoint {
+  Vec2 onFirst{0, 0}, onSecond{0, 0};
+  Real sFirst = 0, sSecond = 0;
+};
+
+/// The neck of a pair: two boundary crossings if the bodies overlap, else the closest points.
+struct PairNeck {
+  bool overlapping = false;
+  std::vector<NeckPoint> points;
+  Real gap = 0;  ///< distance between the bodies (0 when touching or overlapping) [m]
+};
+
+PairNeck computeNeck(const ConvexPolygon& first, const BoundaryWalk& firstWalk,
+                     const ConvexPolygon& second, const BoundaryWalk& secondWalk);
+
+/// A meniscus: a circular arc from its contact on `first` clockwise about its centre to its
+/// contact on `second`. The water lies ahead of the first contact along first's anticlockwise
+/// boundary (clockwise CT variant) and behind the second contact (anticlockwise variant).
+struct Meniscus {
+  int first = -1, second = -1;
+  Vec2 centre{0, 0};
+  Real radius = 0;
+  Vec2 pointFirst{0, 0}, pointSecond{0, 0};
+  Real startAngle = 0;           ///< polar angle of pointFirst about the centre [rad]
+  Real sweep = 0;                ///< clockwise arc angle [rad]
+  Real sFirst = 0, sSecond = 0;  ///< boundary parameters of the contacts [m]
+  std::vector<Vec2> arcSamples;  ///< points on the true arc (interior), for fusion tests
+};
+
+Meniscus makeMeniscus(int first, Real sFirst, const Vec2& pointFirst, int second, Real sSecond,
+                      const Vec2& pointSecond, const Vec2& centre, Real radius, Real arcStep);
+
+/// A wetted boundary stretch, anticlockwise from `start` [m].
+struct WetStretch {
+  int body = -1;
+  Real start = 0, length = 0;
+};
+
+/// A water region closed by one or two menisci.
+struct Bridge {
+  std::vector<Meniscus> menisci;
+  std::vector<WetStretch> wet;
+  Ring ring;  ///< anticlockwise, arcs polygonised area-preservingly
+  Aabb box;
+};
+
+/// The half bridge one meniscus closes down to the neck; nothing if it winds the wrong way.
+std::optional<Bridge> halfBridge(const Meniscus& m, const BoundaryWalk& firstWalk,
+                                 const BoundaryWalk& secondWalk, const PairNeck& neck,
+                                 Real arcStep);
+
+/// The full bridge between the menisci m (first A, second B) and twin (first B, second A).
+std::optional<Bridge> fullBridge(const Meniscus& m, const Meniscus& twin, const BoundaryWalk& walkA,
+                                 const BoundaryWalk& walkB, Real arcStep);
+
+/// Distance walked from a meniscus to the neck along both bodies (to pick the meniscus nearest
+/// the neck among several candidates) [m].
+Real distanceToNeck(const Meniscus& m, const BoundaryWalk& firstWalk,
+                    const BoundaryWalk& secondWalk, const PairNeck& neck);
+
+}  // namespace capnmm

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+// capillary_solver.hpp: the capillary water solver on convex polygon bodies, suction- or
+// volume-controlled. Every meniscus is a circular arc of one radius r; Sm = Ts / r.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "capillary/capillary_types.hpp"
+
+namespace capnmm {
+
+class WaterModel;
+
+/// Options shared by every solve.
+struct CapillaryOptions {
+  Real surfaceTension = 0.07275;  ///< Ts [N/m]
+  std::optional<Real> poreArea;   ///< pore area for Sr [m^2]; default: enclosed void area
+  std::optional<Ring> domain;     ///< if given, water and pore area are counted inside it
+  Real maxOverlap = 0.05;         ///< allowed overlap area / smaller body area [-]
+  Real arcAngleStep = 0.02;       ///< largest angle per chord when arcs become polygons [rad]
+  Real rootTolerance = 1e-10;     ///< relative tolerance on r of the volume-controlled solve
+};
+
+/// Capillary water distribution and forces for a fixed set of bodies.
+class CapillarySolver {
+ public:
+  /// Validates options and bodies (contact angles, overlaps); throws InputError naming the field.
+  CapillarySolver(std::vector<CapillaryBody> bodies, CapillaryOptions options);
+
+  /// Water distribution at meniscus radius r [m].
+  CapillaryResult solveRadius(Real radius) const;
+  /// Water distribution at matric suction Sm [Pa] (r = Ts / Sm).
+  CapillaryResult solveSuction(Real suction) const;
+  /// Water distribution holding `waterArea` [m^2]; finds r by a bracketed Brent search,
+  /// warm-started from `guessRadius` when given.
+  CapillaryResult solveWaterArea(Real waterArea, std::optional<Real> guessRadius = {}) const;
+
+  /// Water area at radius r [m^2] (the function the volume-controlled solve inverts).
+  Real waterAreaAt(Real radius) const;
+
+  const std::vector<CapillaryBody>& bodies() const { return bodies_; }
+  const CapillaryOptions& options() const { return options_; }
+  /// Pore area used for the degree of saturation, if it is known [m^2].
+  std::optional<Real> poreArea() const;
+
+ private:
+  std::vector<CapillaryBody> bodies_;
+  CapillaryOptions options_;
+  std::shared_ptr<const WaterModel> model_;
+};
+
+}  // namespace capnmm

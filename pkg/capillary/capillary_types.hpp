@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+// capillary_types.hpp: inputs and results of the capillary water solver (SI units, per unit
+// thickness).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/convex_polygon.hpp"
+
+namespace capnmm {
+
+/// A convex body as the capillary solver sees it: grain or wall, with its contact angle.
+struct CapillaryBody {
+  ConvexPolygon shape;
+  Real contactAngle = 0;  ///< contact angle theta [rad], in [0, pi]; pi = never wetted
+  bool wall = false;      ///< walls are excluded from chi and from the grain perimeter
+};
+
+/// A polygonal ring (closed, last vertex not repeated) [m].
+using Ring = std::vector<Vec2>;
+
+/// A water region: outer ring (anticlockwise) and holes (clockwise).
+struct WaterPolygon {
+  Ring outer;
+  std::vector<Ring> holes;
+};
+
+/// One meniscus left after fusion: a circular arc of the common radius between two bodies.
+struct MeniscusResult {
+  Vec2 centre{0, 0};  ///< arc centre [m] (on the air side)
+  Vec2 point1{0, 0};  ///< contact point on body1 [m]
+  Vec2 point2{0, 0};  ///< contact point on body2 [m]
+  int body1 = -1, body2 = -1;
+  Real sweep = 0;  ///< arc angle from point1 to point2, clockwise about the centre [rad]
+};
+
+/// Per-body capillary results.
+struct BodyCapillaryResult {
+  Real wettedLength = 0;    ///< wetted boundary length [m]
+  Real perimeter = 0;       ///< boundary length [m]
+  Vec2 forceSuction{0, 0};  ///< suction Sm on wetted segments along their outward normal [N/m]
+  Vec2 forceTension{0, 0};  ///< surface tension Ts at contact lines, along the meniscus [N/m]
+  Vec2 force{0, 0};         ///< forceSuction + forceTension [N/m]
+  Real torque = 0;          ///< about the body centroid, anticlockwise positive [N m/m]
+  int nContactLines = 0;    ///< contact lines (meniscus ends) on this body
+};
+
+/// What a capillary solve returns.
+struct CapillaryResult {
+  Real radius = 0;                 ///< meniscus radius r [m]
+  Real suction = 0;                ///< matric suction Sm = Ts / r [Pa]
+  Real waterArea = 0;              ///< water area (inside the domain, if one is given) [m^2]
+  std::optional<Real> poreArea;    ///< pore area used for Sr [m^2], if known
+  std::optional<Real> saturation;  ///< degree of saturation Sr = waterArea / poreArea [-]
+  int nMenisci = 0;                ///< menisci left after fusion
+  Real chi = 0;                    ///< sum wetted length / sum perimeter over grains [-]
+  int iterations = 0;              ///< water-area evaluations of the root finder (0: fixed r)
+  bool areaMatched = true;         ///< false when the target lies in a jump of area(r)
+  std::vector<BodyCapillaryResult> bodies;
+  std::vector<MeniscusResult> menisci;
+  std::vector<WaterPolygon> water;  ///< the water distribution
+};
+
+}  // namespace capnmm

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+// meniscus_search.hpp: places the menisci of one body pair by crossing their centre trajectories,
+// then keeps the concave ones whose arc cuts no body.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "capillary/bridge_region.hpp"
+#include "capillary/centre_trajectory.hpp"
+#include "geometry/aabb_grid.hpp"
+
+namespace capnmm {
+
+/// Meniscus search over a fixed set of bodies (the grid answers "which bodies are near").
+class MeniscusSearch {
+ public:
+  MeniscusSearch(const std::vector<CapillaryBody>& bodies, const std::vector<BoundaryWalk>& walks,
+                 const AabbGrid& bodyGrid, Real lengthScale, Real arcStep);
+
+  /// What a search for one meniscus of a pair found.
+  struct Found {
+    std::optional<Meniscus> meniscus;
+    bool blockedByOther = false;  ///< a concave candidate was rejected for cutting a third body
+  };
+
+  /// The meniscus whose contact on `first` uses the clockwise CT variant and whose contact on
+  /// `second` uses the anticlockwise one, nearest the neck.
+  Found find(int first, int second, Real radius, const std::vector<CtPiece>& firstClockwise,
+             const std::vector<CtPiece>& secondAnticlockwise, const PairNeck& neck) const;
+
+  /// -1 if the arc (clockwise from `start` by `sweep`) enters no body and its ends lie inside no
+  /// body other than their own; else the body it cuts.
+  int arcBlocker(const Vec2& centre, Real radius, Real start, Real sweep, int first,
+                 const Vec2& pointFirst, int second, const Vec2& pointSecond) const;
+
+ private:
+  Real contactParameter(int body, const CtPiece& piece, const Vec2& point) const;
+
+  const std::vector<CapillaryBody>& bodies_;
+  const std::vector<BoundaryWalk>& walks_;
+  const AabbGrid& grid_;
+  Real lengthScale_;
+  Real arcStep_;
+};
+
+}  // namespace capnmm

@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: MIT
+#include "capillary/pore_cells.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "geometry/circle_geometry.hpp"
+
+namespace capnmm {
+
+namespace {
+// Half width of a throat cut and its overshoot into the bodies, in grid units.
+constexpr double kSlitUnits = 8;
+
+bool segmentHitsBody(const Vec2& a, const Vec2& b, const ConvexPolygon& shape) {
+  const Vec2 mid = 0.5 * (a + b);
+  const Real tol = 1e-9 * (b - a).norm();
+  if (shape.containsStrictly(mid, tol)) return true;
+  for (std::size_t e = 0; e < shape.size(); ++e)
+    if (!intersectSegments(a, b, shape.vertex(e), shape.vertex(e + 1), -1e-9).empty()) return true;
+  return false;
+}
+}  // namespace
+
+PoreCells::PoreCells(const std::vector<CapillaryBody>& bodies, const std::vector<PairNeck>& gaps,
+                     const std::vector<std::pair<int, int>>& gapPairs, const IntPaths& voidPaths,
+                     const IntegerFrame& frame, const Aabb& extent, bool openBorder)
+    : frame_(frame) {
+  std::vector<Aabb> bodyBoxes;
+  for (const auto& b : bodies) bodyBoxes.push_back(b.shape.aabb());
+  const AabbGrid bodyGrid(bodyBoxes, suggestedCellSize(bodyBoxes, 0));
+
+  // Accept throats from the narrowest up; a throat through a third body or across an accepted
+  // throat is not a throat.
+  std::vector<std::size_t> order(gaps.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return gaps[a].gap < gaps[b].gap; });
+  std::vector<std::pair<Vec2, Vec2>> accepted;
+  IntPaths slits;
+  const Real unit = 1 / frame.toUnits(1);
+  for (std::size_t k : order) {
+    const NeckPoint& n = gaps[k].points.front();
+    const Vec2 a = n.onFirst, b = n.onSecond;
+    const auto [i, j] = gapPairs[k];
+    const Aabb box{a.cwiseMin(b), a.cwiseMax(b)};
+    bool blocked = false;
+    for (int c : bodyGrid.query(box))
+      if (c != i && c != j && segmentHitsBody(a, b, bodies[static_cast<std::size_t>(c)].shape))
+        blocked = true;
+    for (const auto& [p, q] : accepted)
+      if (!blocked && !intersectSegments(a, b, p, q, -1e-9).empty()) blocked = true;
+    if (blocked) continue;
+    accepted.emplace_back(a, b);
+    // Touching bodies give a throat of zero length: cut it along the line of centroids.
+    const Vec2 along = (b - a).squaredNorm() > 0
+                           ? Vec2(b - a)
+                           : Vec2(bodies[static_cast<std::size_t>(j)].shape.centroid() -
+                                  bodies[static_cast<std::size_t>(i)].shape.centroid());
+    const Vec2 d = along.normalized(), w = perpLeft(d) * (kSlitUnits * unit);
+    const Vec2 over = d * (kSlitUnits * unit);
+    Throat t;
+    t.first = i;
+    t.second = j;
+    t.slit = {frame.toPath({a - over - w, b + over - w, b + over + w, a - over + w})};
+    throats_.push_back(std::move(t));
+    slits.push_back(throats_.back().slit.front());
+  }
+
+  const ClipperLib::IntPoint lo = frame.toInt(extent.lo), hi = frame.toInt(extent.hi);
+  for (IntRegion& r : regions(slits.empty() ? voidPaths : subtract(voidPaths, slits))) {
+    PoreCell cell;
+    cell.box = {frame.toReal(r.outer[0]), frame.toReal(r.outer[0])};
+    for (const auto& p : r.outer) {
+      const Vec2 q = frame.toReal(p);
+      cell.box.lo = cell.box.lo.cwiseMin(q), cell.box.hi = cell.box.hi.cwiseMax(q);
+      if (openBorder && (p.X <= lo.X || p.Y <= lo.Y || p.X >= hi.X || p.Y >= hi.Y))
+        cell.open = true;
+    }
+    cell.area = frame.area(r.paths());
+    cell.region = std::move(r);
+    cells_.push_back(std::move(cell));
+  }
+  std::vector<Aabb> cellBoxes;
+  for (const auto& c : cells_) cellBoxes.push_back(c.box);
+  grid_ = std::make_unique<AabbGrid>(cellBoxes, suggestedCellSize(cellBoxes, 0));
+
+  for (std::size_t t = 0; t < throats_.size(); ++t) {
+    const auto& [a, b] = accepted[t];
+    const auto& slit = throats_[t].slit.front();
+    const Vec2 across = frame.toReal(slit[3]) - frame.toReal(slit[0]);
+    const Vec2 mid = 0.5 * (a + b), side = across.normalized() * (4 * kSlitUnits * unit);
+    throats_[t].cellA = cellAt(frame.toInt(mid + side));
+    throats_[t].cellB = cellAt(frame.toInt(mid - side));
+  }
+}
+
+int PoreCells::cellAt(const ClipperLib::IntPoint& p) const {
+  if (cells_.empty()) return -1;
+  const Vec2 q = frame_.toReal(p);
+  for (int c : grid_->query({q, q}))
+    if (cells_[static_cast<std::size_t>(c)].region.contains(p)) return c;
+  return -1;
+}
+
+}  // namespace capnmm

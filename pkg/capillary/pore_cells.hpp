@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+// pore_cells.hpp: the pore space split into cells, built once per body configuration.
+//
+// The void (domain minus bodies) falls apart into pores where bodies touch or overlap. Where
+// neighbours leave a gap, a throat (the segment between their closest points) is cut across the
+// void, so the pore space becomes a set of cells joined by throats. A water bridge across a gap
+// closes its throat; the air of cells joined by open throats forms one air pocket.
+#pragma once
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "capillary/bridge_region.hpp"
+#include "capillary/region_ops.hpp"
+#include "geometry/aabb_grid.hpp"
+
+namespace capnmm {
+
+/// One cell of the pore space.
+struct PoreCell {
+  IntRegion region;
+  Aabb box;           ///< [m]
+  bool open = false;  ///< reaches the border of the domain-free margin (the open outside)
+  Real area = 0;      ///< [m^2]
+};
+
+/// A gap between two bodies, cut across the void.
+struct Throat {
+  int first = -1, second = -1;
+  IntPaths slit;               ///< the thin cut, in grid units
+  int cellA = -1, cellB = -1;  ///< cells on its two sides (-1: none found)
+};
+
+/// Cells and throats of a configuration.
+class PoreCells {
+ public:
+  /// `voidPaths`: domain minus bodies; `openBorder`: mark cells touching the frame's border.
+  PoreCells(const std::vector<CapillaryBody>& bodies, const std::vector<PairNeck>& gaps,
+            const std::vector<std::pair<int, int>>& gapPairs, const IntPaths& voidPaths,
+            const IntegerFrame& frame, const Aabb& extent, bool openBorder);
+
+  const std::vector<PoreCell>& cells() const { return cells_; }
+  const std::vector<Throat>& throats() const { return throats_; }
+  /// Cell containing p, or -1.
+  int cellAt(const ClipperLib::IntPoint& p) const;
+
+ private:
+  std::vector<PoreCell> cells_;
+  std::vector<Throat> throats_;
+  std::unique_ptr<AabbGrid> grid_;
+  const IntegerFrame& frame_;
+};
+
+}  // namespace capnmm

@@ -1,0 +1,509 @@
+// SPDX-License-Identifier: MIT
+#include "capillary/water_model.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+namespace capnmm {
+
+namespace {
+
+bool wettable(const CapillaryBody& b) { return b.contactAngle < kPi; }
+
+// Crossing-number point-in-ring test.
+bool insideRing(const Ring& ring, const Vec2& p) {
+  bool in = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const Vec2 &a = ring[i], &b = ring[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      in = !in;
+  }
+  return in;
+}
+
+PairNeck swapped(const PairNeck& n) {
+  PairNeck s = n;
+  for (auto& p : s.points) std::swap(p.onFirst, p.onSecond), std::swap(p.sFirst, p.sSecond);
+  return s;
+}
+
+// Boundary intervals (start parameter, length) on a closed boundary, merged.
+std::vector<std::pair<Real, Real>> mergeIntervals(std::vector<std::pair<Real, Real>> in,
+                                                  Real perimeter) {
+  std::vector<std::pair<Real, Real>> flat;
+  for (auto [s, len] : in) {
+    if (len <= 0) continue;
+    len = std::min(len, perimeter);
+    s = std::fmod(s, perimeter);
+    if (s < 0) s += perimeter;
+    if (s + len > perimeter) {
+      flat.emplace_back(s, perimeter);
+      flat.emplace_back(0, s + len - perimeter);
+    } else {
+      flat.emplace_back(s, s + len);
+    }
+  }
+  std::sort(flat.begin(), flat.end());
+  std::vector<std::pair<Real, Real>> out;
+  for (const auto& iv : flat) {
+    if (!out.empty() && iv.first <= out.back().second)
+      out.back().second = std::max(out.back().second, iv.second);
+    else
+      out.push_back(iv);
+  }
+  for (auto& iv : out) iv.second -= iv.first;
+  return out;
+}
+
+}  // namespace
+
+WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const CapillaryOptions& options)
+    : bodies_(bodies), options_(options) {
+  std::vector<Aabb> boxes;
+  walks_.reserve(bodies_.size());
+  for (const auto& b : bodies_) {
+    walks_.emplace_back(b.shape);
+    boxes.push_back(b.shape.aabb());
+  }
+  Aabb all = boxes.front();
+  for (const auto& b : boxes) all.lo = all.lo.cwiseMin(b.lo), all.hi = all.hi.cwiseMax(b.hi);
+  lengthScale_ = (all.hi - all.lo).norm();
+  const Real cell = suggestedCellSize(boxes, 1e-6 * lengthScale_);
+  bodyGrid_ = std::make_unique<AabbGrid>(boxes, cell);
+  search_ = std::make_unique<MeniscusSearch>(bodies_, walks_, *bodyGrid_, lengthScale_,
+                                             options_.arcAngleStep);
+
+  if (options_.domain) {
+    domainShape_ = std::make_unique<ConvexPolygon>(*options_.domain, "domain");
+    extent_ = domainShape_->aabb();
+    extent_.lo = extent_.lo.cwiseMin(all.lo), extent_.hi = extent_.hi.cwiseMax(all.hi);
+    frame_ = std::make_unique<IntegerFrame>(extent_);
+    domain_ = {frame_->toPath(domainShape_->vertices())};
+  } else {
+    // Without a domain, water may sit anywhere in a margin around the bodies; the air that
+    // reaches the margin's border is the open outside.
+    extent_ = all.inflated(0.5 * lengthScale_);
+    frame_ = std::make_unique<IntegerFrame>(extent_);
+    domain_ = {frame_->toPath({extent_.lo, Vec2(extent_.hi.x(), extent_.lo.y()), extent_.hi,
+                               Vec2(extent_.lo.x(), extent_.hi.y())})};
+  }
+  IntPaths solids;
+  for (const auto& b : bodies_) solids.push_back(frame_->toPath(b.shape.vertices()));
+  void_ = subtract(domain_, solids);
+
+  // Throats: neighbours (within half a typical body size) that do not overlap; touching ones
+  // too, since a gap of round-off width would otherwise join two pores.
+  std::vector<Aabb> grown;
+  for (const auto& b : boxes) grown.push_back(b.inflated(0.5 * cell));
+  std::vector<PairNeck> gaps;
+  std::vector<std::pair<int, int>> gapPairs;
+  for (auto [i, j] : AabbGrid(grown, cell).overlappingPairs()) {
+    const PairNeck& n = neck(i, j);
+    if (!n.overlapping) gaps.push_back(n), gapPairs.emplace_back(i, j);
+  }
+  cells_ = std::make_unique<PoreCells>(bodies_, gaps, gapPairs, void_, *frame_, extent_,
+                                       !options_.domain);
+  cellFit_.assign(cells_->cells().size(), {0, std::numeric_limits<Real>::infinity()});
+
+  if (options_.poreArea) {
+    poreArea_ = options_.poreArea;
+  } else if (options_.domain) {
+    poreArea_ = frame_->area(void_);
+  } else {
+    // Box interior: the cells that do not reach the open outside.
+    Real enclosed = 0;
+    for (const auto& c : cells_->cells())
+      if (!c.open) enclosed += c.area;
+    if (enclosed > 0) poreArea_ = enclosed;
+  }
+}
+
+const PairNeck& WaterModel::neck(int i, int j) const {
+  const long long key = static_cast<long long>(i) * static_cast<long long>(bodies_.size()) + j;
+  auto it = necks_.find(key);
+  if (it != necks_.end()) return it->second;
+  const auto& a = bodies_[static_cast<std::size_t>(i)].shape;
+  const auto& b = bodies_[static_cast<std::size_t>(j)].shape;
+  return necks_
+      .emplace(key, computeNeck(a, walks_[static_cast<std::size_t>(i)], b,
+                                walks_[static_cast<std::size_t>(j)]))
+      .first->second;
+}
+
+std::vector<Bridge> WaterModel::findBridges(Real radius) const {
+  std::vector<Aabb> grown;
+  grown.reserve(bodies_.size());
+  for (const auto& b : bodies_) grown.push_back(b.shape.aabb().inflated(radius));
+  const AabbGrid pairGrid(grown, suggestedCellSize(grown, radius));
+  std::vector<std::vector<CtPiece>> cw(bodies_.size()), ccw(bodies_.size());
+  auto ct = [&](int b, CtVariant v) -> const std::vector<CtPiece>& {
+    auto& slot = (v == CtVariant::Clockwise ? cw : ccw)[static_cast<std::size_t>(b)];
+    const auto& body = bodies_[static_cast<std::size_t>(b)];
+    if (slot.empty()) slot = centreTrajectory(body.shape, radius, body.contactAngle, v);
+    return slot;
+  };
+  const Real touching = 1e-9 * radius;
+  std::vector<Bridge> bridges;
+  for (auto [i, j] : pairGrid.overlappingPairs()) {
+    const auto& bi = bodies_[static_cast<std::size_t>(i)];
+    const auto& bj = bodies_[static_cast<std::size_t>(j)];
+    if (!wettable(bi) || !wettable(bj)) continue;
+    const PairNeck& n = neck(i, j);
+    if (n.gap > 2 * radius) continue;
+    const PairNeck back = swapped(n);
+    const auto one = search_->find(i, j, radius, ct(i, CtVariant::Clockwise),
+                                   ct(j, CtVariant::Anticlockwise), n);
+    const auto two = search_->find(j, i, radius, ct(j, CtVariant::Clockwise),
+                                   ct(i, CtVariant::Anticlockwise), back);
+    const BoundaryWalk& wi = walks_[static_cast<std::size_t>(i)];
+    const BoundaryWalk& wj = walks_[static_cast<std::size_t>(j)];
+    if (!n.overlapping && n.gap > touching && one.meniscus && two.meniscus) {
+      if (auto b = fullBridge(*one.meniscus, *two.meniscus, wi, wj, options_.arcAngleStep))
+        bridges.push_back(std::move(*b));
+      continue;
+    }
+    // Halves closed at the neck: always where the bodies touch or overlap; across a gap only
+    // when the twin meniscus is blocked by a third body (whose own bridges close the pore).
+    const bool closedNeck = n.overlapping || n.gap <= touching;
+    if (one.meniscus && (closedNeck || two.blockedByOther))
+      if (auto b = halfBridge(*one.meniscus, wi, wj, n, options_.arcAngleStep))
+        bridges.push_back(std::move(*b));
+    if (two.meniscus && (closedNeck || one.blockedByOther))
+      if (auto b = halfBridge(*two.meniscus, wj, wi, back, options_.arcAngleStep))
+        bridges.push_back(std::move(*b));
+  }
+  return bridges;
+}
+
+namespace {
+
+bool stretchesOverlap(const WetStretch& a, const WetStretch& b, const BoundaryWalk& w) {
+  return w.ccwDistance(a.start, b.start) < a.length || w.ccwDistance(b.start, a.start) < b.length;
+}
+
+bool pointInBridge(const Bridge& b, const Vec2& p) {
+  return b.box.lo.x() <= p.x() && p.x() <= b.box.hi.x() && b.box.lo.y() <= p.y() &&
+         p.y() <= b.box.hi.y() && insideRing(b.ring, p);
+}
+
+bool meniscusInside(const Meniscus& m, const Bridge& other) {
+  return std::any_of(m.arcSamples.begin(), m.arcSamples.end(),
+                     [&](const Vec2& p) { return pointInBridge(other, p); });
+}
+
+int findRoot(std::vector<int>& parent, int i) {
+  while (parent[static_cast<std::size_t>(i)] != i)
+    i = parent[static_cast<std::size_t>(i)] =
+        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+  return i;
+}
+
+void join(std::vector<int>& parent, int a, int b) {
+  a = findRoot(parent, a), b = findRoot(parent, b);
+  if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+}
+
+std::vector<std::vector<int>> groups(std::vector<int>& parent) {
+  std::vector<std::vector<int>> out;
+  std::vector<int> slot(parent.size(), -1);
+  for (int i = 0; i < static_cast<int>(parent.size()); ++i) {
+    const int r = findRoot(parent, i);
+    if (slot[static_cast<std::size_t>(r)] < 0) {
+      slot[static_cast<std::size_t>(r)] = static_cast<int>(out.size());
+      out.emplace_back();
+    }
+    out[static_cast<std::size_t>(slot[static_cast<std::size_t>(r)])].push_back(i);
+  }
+  return out;
+}
+
+}  // namespace
+
+void WaterModel::clusterOverlaps(Distribution& d) const {
+  const auto& bridges = d.bridges;
+  d.fused.clear();
+  for (const auto& b : bridges) d.fused.emplace_back(b.menisci.size(), 0);
+  std::vector<int> parent(bridges.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  if (!bridges.empty()) {
+    std::vector<Aabb> boxes;
+    for (const auto& b : bridges) boxes.push_back(b.box);
+    const AabbGrid grid(boxes, suggestedCellSize(boxes, 1e-9 * lengthScale_));
+    for (int k = 0; k < static_cast<int>(bridges.size()); ++k) {
+      const Bridge& a = bridges[static_cast<std::size_t>(k)];
+      for (int g : grid.query(a.box)) {
+        if (g <= k) continue;
+        const Bridge& b = bridges[static_cast<std::size_t>(g)];
+        bool overlap = false;
+        for (std::size_t m = 0; m < a.menisci.size(); ++m)
+          if (meniscusInside(a.menisci[m], b))
+            d.fused[static_cast<std::size_t>(k)][m] = 1, overlap = true;
+        for (std::size_t m = 0; m < b.menisci.size(); ++m)
+          if (meniscusInside(b.menisci[m], a))
+            d.fused[static_cast<std::size_t>(g)][m] = 1, overlap = true;
+        for (const WetStretch& wa : a.wet)
+          for (const WetStretch& wb : b.wet)
+            if (!overlap && wa.body == wb.body)
+              overlap = stretchesOverlap(wa, wb, walks_[static_cast<std::size_t>(wa.body)]);
+        if (overlap) join(parent, k, g);
+      }
+    }
+  }
+  d.clusters = groups(parent);
+}
+
+bool WaterModel::insideDomain(const Ring& ring) const {
+  if (!domainShape_) return true;
+  const Real tol = -1e-12 * lengthScale_;
+  return std::all_of(ring.begin(), ring.end(),
+                     [&](const Vec2& p) { return domainShape_->containsStrictly(p, tol); });
+}
+
+IntPaths WaterModel::clusterWater(const Distribution& d, const std::vector<int>& cluster) const {
+  IntPaths rings;
+  bool inside = true;
+  for (int k : cluster) {
+    const Ring& ring = d.bridges[static_cast<std::size_t>(k)].ring;
+    rings.push_back(frame_->toPath(ring));
+    inside = inside && insideDomain(ring);
+  }
+  IntPaths water = unite(rings);
+  return inside ? water : intersect(water, domain_);
+}
+
+Real WaterModel::clusterArea(const Distribution& d, const std::vector<int>& cluster) const {
+  if (cluster.size() == 1) {
+    const Ring& ring = d.bridges[static_cast<std::size_t>(cluster.front())].ring;
+    if (insideDomain(ring)) return std::abs(signedArea(ring));
+  }
+  return frame_->area(clusterWater(d, cluster));
+}
+
+bool WaterModel::airDiskIsClear(int bridge, const Meniscus& m, const Distribution& d,
+                                const AabbGrid& bridgeGrid, Real radius) const {
+  const Real reach = radius * (1 - 1e-9);
+  const Aabb box{m.centre - Vec2(radius, radius), m.centre + Vec2(radius, radius)};
+  for (int b : bodyGrid_->query(box)) {
+    if (b == m.first || b == m.second) continue;  // met at the contact angle by construction
+    if (bodies_[static_cast<std::size_t>(b)].shape.signedDistance(m.centre) < reach) return false;
+  }
+  for (int k : bridgeGrid.query(box)) {
+    if (k == bridge) continue;
+    const Ring& ring = d.bridges[static_cast<std::size_t>(k)].ring;
+    if (insideRing(ring, m.centre)) return false;
+    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+      const Vec2 e = ring[i] - ring[j];
+      const Real t = std::clamp((m.centre - ring[j]).dot(e) / e.squaredNorm(), Real(0), Real(1));
+      if ((ring[j] + t * e - m.centre).squaredNorm() < reach * reach) return false;
+    }
+  }
+  return true;
+}
+
+void WaterModel::fillPores(Real radius, Distribution& d) const {
+  const auto& cells = cells_->cells();
+  if (cells.empty()) return;
+  std::vector<char> kept(cells.size(), 0);
+  for (std::size_t c = 0; c < cells.size(); ++c) kept[c] = cells[c].open;
+  std::vector<Aabb> bridgeBoxes;
+  for (const auto& b : d.bridges) bridgeBoxes.push_back(b.box);
+  const AabbGrid bridgeGrid(bridgeBoxes, suggestedCellSize(bridgeBoxes, 1e-9 * lengthScale_));
+  // The cell on the air side of each surviving meniscus.
+  std::vector<std::vector<int>> airCell(d.bridges.size());
+  for (std::size_t k = 0; k < d.bridges.size(); ++k)
+    for (std::size_t i = 0; i < d.bridges[k].menisci.size(); ++i) {
+      const Meniscus& m = d.bridges[k].menisci[i];
+      const int c =
+          d.fused[k][i]
+              ? -1
+              : cells_->cellAt(frame_->toInt(m.centre + (1 - 1e-6) * radius *
+                                                            unitAt(m.startAngle - 0.5 * m.sweep)));
+      airCell[k].push_back(c);
+      if (c >= 0 && !kept[static_cast<std::size_t>(c)] &&
+          airDiskIsClear(static_cast<int>(k), m, d, bridgeGrid, radius))
+        kept[static_cast<std::size_t>(c)] = 1;
+    }
+  // Cells joined by throats that no bridge closes hold one air pocket.
+  std::vector<long long> bridged;
+  for (const auto& b : d.bridges) {
+    const Meniscus& m = b.menisci.front();
+    bridged.push_back(static_cast<long long>(std::min(m.first, m.second)) * bodies_.size() +
+                      std::max(m.first, m.second));
+  }
+  std::sort(bridged.begin(), bridged.end());
+  std::vector<int> parent(cells.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<std::vector<int>> openThroats(cells.size());
+  for (int t = 0; t < static_cast<int>(cells_->throats().size()); ++t) {
+    const Throat& th = cells_->throats()[static_cast<std::size_t>(t)];
+    const long long key = static_cast<long long>(std::min(th.first, th.second)) * bodies_.size() +
+                          std::max(th.first, th.second);
+    if (th.cellA < 0 || th.cellB < 0 || std::binary_search(bridged.begin(), bridged.end(), key))
+      continue;
+    join(parent, th.cellA, th.cellB);
+    openThroats[static_cast<std::size_t>(th.cellA)].push_back(t);
+  }
+  const double radiusUnits = frame_->toUnits(radius) * (1 - 1e-6);
+
+  for (const auto& pocket : groups(parent)) {
+    if (std::any_of(pocket.begin(), pocket.end(),
+                    [&](int c) { return kept[static_cast<std::size_t>(c)]; }))
+      continue;
+    IntPaths air;
+    Aabb box = cells[static_cast<std::size_t>(pocket.front())].box;
+    for (int c : pocket) {
+      const PoreCell& cell = cells[static_cast<std::size_t>(c)];
+      for (const auto& p : cell.region.paths()) air.push_back(p);
+      for (int t : openThroats[static_cast<std::size_t>(c)])
+        for (const auto& p : cells_->throats()[static_cast<std::size_t>(t)].slit) air.push_back(p);
+      box.lo = box.lo.cwiseMin(cell.box.lo), box.hi = box.hi.cwiseMax(cell.box.hi);
+    }
+    IntPaths wedges;
+    for (int k : bridgeGrid.query(box))
+      wedges.push_back(frame_->toPath(d.bridges[static_cast<std::size_t>(k)].ring));
+    const bool dryCell = wedges.empty() && pocket.size() == 1;
+    auto& fit = cellFit_[static_cast<std::size_t>(pocket.front())];
+    if (dryCell && radius <= fit.first) continue;
+    // Throat cuts overshoot into the bodies: remove the solids again with the wedges.
+    bool throatsInside = false;
+    for (int c : pocket)
+      throatsInside = throatsInside || !openThroats[static_cast<std::size_t>(c)].empty();
+    if (throatsInside)
+      for (int b : bodyGrid_->query(box))
+        wedges.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(b)].shape.vertices()));
+    const IntPaths pocketAir = wedges.empty() ? unite(air) : subtract(unite(air), wedges);
+    bool fits = false;
+    if (dryCell && radius >= fit.second) {
+      fits = false;
+    } else {
+      for (const IntRegion& r : regions(pocketAir))
+        if (diskFits(r, radiusUnits)) fits = true;
+      if (dryCell)
+        (fits ? fit.first = std::max(fit.first, radius)
+              : fit.second = std::min(fit.second, radius));
+    }
+    if (fits) continue;
+    d.area += frame_->area(pocketAir);
+    for (IntRegion& r : regions(pocketAir)) d.filled.push_back(std::move(r));
+    // Menisci facing the filled pocket now lie inside water.
+    for (std::size_t k = 0; k < d.bridges.size(); ++k)
+      for (std::size_t i = 0; i < airCell[k].size(); ++i)
+        if (std::find(pocket.begin(), pocket.end(), airCell[k][i]) != pocket.end())
+          d.fused[k][i] = 1;
+  }
+}
+
+WaterModel::Distribution WaterModel::distribute(Real radius) const {
+  Distribution d;
+  d.bridges = findBridges(radius);
+  clusterOverlaps(d);
+  for (const auto& cluster : d.clusters) d.area += clusterArea(d, cluster);
+  fillPores(radius, d);
+  return d;
+}
+
+Real WaterModel::waterArea(Real radius) const { return distribute(radius).area; }
+
+CapillaryResult WaterModel::evaluate(Real radius) const {
+  const Distribution d = distribute(radius);
+  CapillaryResult out;
+  out.radius = radius;
+  out.suction = options_.surfaceTension / radius;
+  out.waterArea = d.area;
+  out.poreArea = poreArea_;
+  if (poreArea_) out.saturation = out.waterArea / *poreArea_;
+  for (std::size_t k = 0; k < d.bridges.size(); ++k)
+    for (std::size_t i = 0; i < d.bridges[k].menisci.size(); ++i) {
+      if (d.fused[k][i]) continue;
+      const Meniscus& m = d.bridges[k].menisci[i];
+      out.menisci.push_back({m.centre, m.pointFirst, m.pointSecond, m.first, m.second, m.sweep});
+    }
+  out.nMenisci = static_cast<int>(out.menisci.size());
+  auto addRegions = [&](const IntPaths& paths) {
+    for (const IntRegion& r : regions(paths)) {
+      WaterPolygon w{frame_->toRing(r.outer), {}};
+      for (const auto& hole : r.holes) w.holes.push_back(frame_->toRing(hole));
+      out.water.push_back(std::move(w));
+    }
+  };
+  for (const auto& cluster : d.clusters) addRegions(clusterWater(d, cluster));
+  for (const auto& pocket : d.filled) addRegions(pocket.paths());
+  addForces(d, radius, out);
+  return out;
+}
+
+void WaterModel::addForces(const Distribution& d, Real radius, CapillaryResult& out) const {
+  const Real sm = options_.surfaceTension / radius;
+  const Real ts = options_.surfaceTension;
+  std::vector<std::vector<std::pair<Real, Real>>> wet(bodies_.size());
+  for (const Bridge& b : d.bridges)
+    for (const WetStretch& w : b.wet)
+      wet[static_cast<std::size_t>(w.body)].emplace_back(w.start, w.length);
+  // Boundary inside a filled pore: clip each nearby edge, pushed a hair outwards, by the pore.
+  const Real push = 1e-9 * lengthScale_;
+  for (const IntRegion& pore : d.filled) {
+    Aabb box{frame_->toReal(pore.outer[0]), frame_->toReal(pore.outer[0])};
+    for (const auto& p : pore.outer) {
+      const Vec2 q = frame_->toReal(p);
+      box.lo = box.lo.cwiseMin(q), box.hi = box.hi.cwiseMax(q);
+    }
+    for (int b : bodyGrid_->query(box.inflated(push))) {
+      const ConvexPolygon& shape = bodies_[static_cast<std::size_t>(b)].shape;
+      for (std::size_t e = 0; e < shape.size(); ++e) {
+        const Vec2 shift = push * shape.normal(e);
+        ClipperLib::Clipper c;
+        c.AddPath(frame_->toPath({shape.vertex(e) + shift, shape.vertex(e + 1) + shift}),
+                  ClipperLib::ptSubject, false);
+        c.AddPaths(pore.paths(), ClipperLib::ptClip, true);
+        ClipperLib::PolyTree tree;
+        c.Execute(ClipperLib::ctIntersection, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+        IntPaths pieces;
+        ClipperLib::OpenPathsFromPolyTree(tree, pieces);
+        const BoundaryWalk& walk = walks_[static_cast<std::size_t>(b)];
+        for (const auto& piece : pieces) {
+          if (piece.size() < 2) continue;
+          const Real s0 = walk.atEdgePoint(e, frame_->toReal(piece.front()) - shift);
+          const Real s1 = walk.atEdgePoint(e, frame_->toReal(piece.back()) - shift);
+          wet[static_cast<std::size_t>(b)].emplace_back(std::min(s0, s1), std::abs(s1 - s0));
+        }
+      }
+    }
+  }
+
+  out.bodies.resize(bodies_.size());
+  Real wetGrains = 0, perimeterGrains = 0;
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    BodyCapillaryResult& r = out.bodies[b];
+    const ConvexPolygon& shape = bodies_[b].shape;
+    r.perimeter = shape.perimeter();
+    for (auto [s, len] : mergeIntervals(wet[b], walks_[b].perimeter())) {
+      r.wettedLength += len;
+      walks_[b].forPiecesCcw(s, len, [&](std::size_t e, const Vec2& p, const Vec2& q) {
+        const Vec2 f = sm * (q - p).norm() * shape.normal(e);
+        r.forceSuction += f;
+        r.torque += cross(0.5 * (p + q) - shape.centroid(), f);
+      });
+    }
+    if (!bodies_[b].wall) wetGrains += r.wettedLength, perimeterGrains += r.perimeter;
+  }
+  for (const MeniscusResult& m : out.menisci) {
+    // Tension pulls each contact line along the meniscus, into it: the arc leaves point1
+    // clockwise about the centre and arrives at point2.
+    const Vec2 f1 = ts * perpRight(m.point1 - m.centre) / radius;
+    const Vec2 f2 = ts * perpLeft(m.point2 - m.centre) / radius;
+    auto add = [&](int body, const Vec2& at, const Vec2& f) {
+      BodyCapillaryResult& r = out.bodies[static_cast<std::size_t>(body)];
+      r.forceTension += f;
+      r.torque += cross(at - bodies_[static_cast<std::size_t>(body)].shape.centroid(), f);
+      ++r.nContactLines;
+    };
+    add(m.body1, m.point1, f1);
+    add(m.body2, m.point2, f2);
+  }
+  for (auto& r : out.bodies) r.force = r.forceSuction + r.forceTension;
+  out.chi = perimeterGrains > 0 ? wetGrains / perimeterGrains : 0;
+}
+
+}  // namespace capnmm
