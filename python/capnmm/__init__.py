@@ -1,0 +1,39 @@
+"""capnmm: 2D capillary water on convex polygon bodies, in YADE's idiom.
+
+    from capnmm import O, Polygon, CapillaryEngine
+    O.bodies.append(Polygon([(0, 0), (1e-3, 0), (1e-3, 1e-3), (0, 1e-3)]))
+    O.bodies.append(Polygon([(1e-3, 5e-4), (2e-3, 5e-4), (2e-3, 1.5e-3), (1e-3, 1.5e-3)]))
+    O.engines = [CapillaryEngine(suction=1000.0)]
+    O.run(1)
+    print(O.engines[0].waterArea, O.engines[0].force)
+
+SI units; angles in radians (contactAngle), as in YADE. The C++ core is in capnmm._capnmm.
+"""
+
+from ._capnmm import (
+    __version__,
+    Aabb,
+    BodyCapillaryResult,
+    CapillaryBody,
+    CapillaryOptions,
+    CapillaryResult,
+    CapillarySolver,
+    ConvexPolygon,
+    MeniscusResult,
+    WaterPolygon,
+    intersectionArea,
+    signedArea,
+)
+from .bodies import Polygon, rectangle, regularPolygon
+from .capillary import CapillaryEngine, solve_capillary
+from .scene import BodyContainer, Scene
+
+O = Scene()
+"""The default scene (YADE's Omega)."""
+
+__all__ = [
+    "O", "Scene", "BodyContainer", "Polygon", "regularPolygon", "rectangle", "CapillaryEngine",
+    "solve_capillary", "ConvexPolygon", "CapillaryBody", "CapillaryOptions", "CapillarySolver",
+    "CapillaryResult", "BodyCapillaryResult", "MeniscusResult", "WaterPolygon", "Aabb",
+    "intersectionArea", "signedArea", "__version__",
+]

@@ -1,0 +1,182 @@
+"""Capillary water in YADE's idiom (``CapillaryEngine``) and as a function (``solve_capillary``).
+
+SI units: radius [m], suction [Pa], areas [m^2], surface tension [N/m], forces [N/m].
+"""
+
+import numpy as np
+
+from . import _capnmm
+from . import _checks
+from .bodies import Polygon
+
+_CONTROLS = ("radius", "suction", "waterArea")
+
+
+def _solve(bodies, control, target, surface_tension, pore_area, domain, guess_radius):
+    """bodies: list of _capnmm.CapillaryBody; control in _CONTROLS; inputs already validated."""
+    options = _capnmm.CapillaryOptions(surface_tension, pore_area, domain)
+    solver = _capnmm.CapillarySolver(bodies, options)
+    if control == "radius":
+        return solver.solveRadius(target)
+    if control == "suction":
+        return solver.solveSuction(target)
+    return solver.solveWaterArea(target, guess_radius)
+
+
+def solve_capillary(bodies, radius=None, suction=None, water_area=None, surface_tension=0.07275,
+                    pore_area=None, domain=None, guess_radius=None):
+    """Solves for the capillary water on `bodies` with exactly one of radius [m], suction [Pa]
+    or water_area [m^2] given. bodies: Polygon objects or (N, 2) vertex arrays (contact angle 0).
+    Returns a _capnmm.CapillaryResult. Raises ValueError naming the field on bad input."""
+    control, target = _checks.one_control(
+        [("radius", radius), ("suction", suction), ("water_area", water_area)], "solve_capillary")
+    control = {"water_area": "waterArea"}.get(control, control)
+    surface_tension = _checks.positive("surface_tension", surface_tension)
+    pore_area = _checks.optional_positive("pore_area", pore_area)
+    domain = _checks.optional_points("domain", domain)
+    guess_radius = _checks.optional_positive("guess_radius", guess_radius)
+    if isinstance(bodies, Polygon) or isinstance(bodies, np.ndarray):
+        raise ValueError("bodies: must be a list of bodies (got a single "
+                         f"{type(bodies).__name__})")
+    try:
+        bodies = list(bodies)
+    except TypeError:
+        raise ValueError(f"bodies: must be a list of bodies (got {bodies!r})") from None
+    if not bodies:
+        raise ValueError("bodies: at least one body is required (got [])")
+    converted = []
+    for i, b in enumerate(bodies):
+        label = f"bodies[{i}]"
+        if not isinstance(b, Polygon):
+            b = Polygon(_checks.points(label, b))
+        converted.append(b.capillaryBody(label))
+    return _solve(converted, control, target, surface_tension, pore_area, domain, guess_radius)
+
+
+class CapillaryEngine:
+    """Capillary water on the scene's bodies, each time the engine runs.
+
+    Give exactly one control: ``radius`` [m], ``suction`` [Pa] or ``waterArea`` [m^2]. Setting
+    one of these attributes later selects it as the control with that target. After a run, the
+    same attributes read the result (``radius``, ``suction``, ``waterArea``), together with
+    ``poreArea, saturation, nMenisci, chi, iterations, areaMatched``, per-body numpy arrays
+    ``wettedLength (N,), perimeter (N,), force (N, 2), forceSuction (N, 2), forceTension (N, 2),
+    torque (N,), nContactLines (N,)``, ``menisci`` (list of dicts with centre, point1, point2,
+    body1, body2, sweep), ``water`` (list of (outer (M, 2) array, [hole arrays])) and ``result``
+    (the raw _capnmm.CapillaryResult). Before the first run they are None.
+    Volume-controlled runs start the root search from the previous radius (or ``guessRadius``).
+    """
+
+    def __init__(self, surfaceTension=0.07275, radius=None, suction=None, waterArea=None,
+                 poreArea=None, domain=None, guessRadius=None, label=None, dead=False):
+        self._control, self._target = _checks.one_control(
+            [("radius", radius), ("suction", suction), ("waterArea", waterArea)],
+            "CapillaryEngine")
+        self.surfaceTension = surfaceTension
+        self.poreArea = poreArea
+        self.domain = domain
+        self.guessRadius = guessRadius
+        self.label = label
+        self.dead = dead
+        self._set_result(None)
+
+    # -- inputs ------------------------------------------------------------------------------
+
+    @property
+    def control(self):
+        """Which quantity is held fixed: 'radius', 'suction' or 'waterArea'."""
+        return self._control
+
+    @property
+    def target(self):
+        """The value the control is held at."""
+        return self._target
+
+    def _set_control(self, name, value):
+        self._target = _checks.positive(name, value)
+        self._control = name
+
+    def _get_controlled(self, name):
+        if self.result is not None:
+            return getattr(self.result, name)
+        return self._target if self._control == name else None
+
+    radius = property(lambda self: self._get_controlled("radius"),
+                      lambda self, v: self._set_control("radius", v),
+                      doc="meniscus radius r [m]: result after a run; setting it makes r the control")
+    suction = property(lambda self: self._get_controlled("suction"),
+                       lambda self, v: self._set_control("suction", v),
+                       doc="matric suction Sm [Pa]: result after a run; setting it makes Sm the control")
+    waterArea = property(lambda self: self._get_controlled("waterArea"),
+                         lambda self, v: self._set_control("waterArea", v),
+                         doc="water area [m^2]: result after a run; setting it makes it the control")
+
+    @property
+    def surfaceTension(self):
+        return self._surfaceTension
+
+    @surfaceTension.setter
+    def surfaceTension(self, value):
+        self._surfaceTension = _checks.positive("surfaceTension", value)
+
+    @property
+    def poreArea(self):
+        """Pore area for Sr [m^2]: the input if given, else (after a run) the solver's value."""
+        if self._poreArea is None and self.result is not None:
+            return self.result.poreArea
+        return self._poreArea
+
+    @poreArea.setter
+    def poreArea(self, value):
+        self._poreArea = _checks.optional_positive("poreArea", value)
+
+    @property
+    def domain(self):
+        return self._domain
+
+    @domain.setter
+    def domain(self, value):
+        self._domain = _checks.optional_points("domain", value)
+
+    @property
+    def guessRadius(self):
+        return self._guessRadius
+
+    @guessRadius.setter
+    def guessRadius(self, value):
+        self._guessRadius = _checks.optional_positive("guessRadius", value)
+
+    # -- running -----------------------------------------------------------------------------
+
+    def __call__(self, scene):
+        if len(scene.bodies) == 0:
+            raise ValueError("O.bodies: no bodies to put water on (got 0 bodies)")
+        bodies = [b.capillaryBody(f"O.bodies[{i}]") for i, b in enumerate(scene.bodies)]
+        guess = self._guessRadius
+        if self._control == "waterArea" and self.result is not None:
+            guess = self.result.radius  # warm start from the previous run
+        result = _solve(bodies, self._control, self._target, self._surfaceTension,
+                        self._poreArea, self._domain, guess)
+        self._set_result(result)
+        return result
+
+    def _set_result(self, r):
+        self.result = r
+        names = ("saturation", "nMenisci", "chi", "iterations", "areaMatched", "wettedLength",
+                 "perimeter", "force", "forceSuction", "forceTension", "torque", "nContactLines")
+        for name in names:
+            setattr(self, name, None if r is None else getattr(r, name))
+        if r is None:
+            self.menisci = None
+            self.water = None
+            return
+        self.menisci = [
+            dict(centre=m.centre, point1=m.point1, point2=m.point2, body1=m.body1, body2=m.body2,
+                 sweep=m.sweep)
+            for m in r.menisci
+        ]
+        self.water = [(w.outer, list(w.holes)) for w in r.water]
+
+    def __repr__(self):
+        return (f"<CapillaryEngine control={self._control}={self._target:g} "
+                f"surfaceTension={self._surfaceTension:g}>")
