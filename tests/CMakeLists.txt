@@ -1,0 +1,25 @@
+# Tests: every tests/cpp/**/test_*.cpp goes into one GoogleTest executable, capnmm_tests (each
+# TEST is its own ctest test); tests/python is one ctest test that runs pytest against the
+# freshly built package and CLI. New files are picked up by the globs on the next build.
+find_package(GTest REQUIRED)
+
+file(GLOB_RECURSE CAPNMM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/test_*.cpp)
+add_executable(capnmm_tests ${CAPNMM_TEST_SOURCES})
+target_link_libraries(capnmm_tests PRIVATE capnmm_io GTest::gtest GTest::gtest_main)
+target_include_directories(capnmm_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
+set_target_properties(capnmm_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CAPNMM_BIN_DIR})
+
+include(GoogleTest)
+# PRE_TEST: list the tests when ctest runs, so a crashing test binary cannot break the build.
+gtest_discover_tests(capnmm_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_MODE PRE_TEST
+                     DISCOVERY_TIMEOUT 60)
+
+add_test(NAME python.pytest
+         COMMAND ${Python_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/python -q
+                 -p no:cacheprovider
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(
+  python.pytest
+  PROPERTIES ENVIRONMENT
+             "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CAPNMM_CLI=$<TARGET_FILE:capnmm_cli>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
+             TIMEOUT 1800)
