@@ -7,6 +7,7 @@ PACKAGES=(
   g++ make cmake pkg-config       # toolchain
   libeigen3-dev                   # Eigen: small fixed-size vectors (Vec2)
   libpolyclipping-dev             # Clipper 6.4: integer boolean ops/offsets (water fusion)
+  libboost-dev                    # Boost.Polygon: segment Voronoi diagram (air-disk fit test)
   nlohmann-json3-dev              # nlohmann-json: CLI input/output
   pybind11-dev python3-dev        # pybind11: the Python module _capnmm
   libgtest-dev python3-pytest     # GoogleTest and pytest: tests

@@ -10,6 +10,9 @@ namespace capnmm {
 
 namespace {
 
+// Largest angle between the arc samples used to detect fused menisci [rad].
+constexpr Real kSampleStep = 0.1;
+
 // Closest points between a vertex of `p` and the edges of `q` (one direction of the search).
 void closestVertexEdge(const ConvexPolygon& p, const BoundaryWalk& pw, const ConvexPolygon& q,
                        const BoundaryWalk& qw, bool pIsFirst, Real& best, NeckPoint& out) {
@@ -62,7 +65,7 @@ PairNeck computeNeck(const ConvexPolygon& first, const BoundaryWalk& firstWalk,
 }
 
 Meniscus makeMeniscus(int first, Real sFirst, const Vec2& pointFirst, int second, Real sSecond,
-                      const Vec2& pointSecond, const Vec2& centre, Real radius, Real arcStep) {
+                      const Vec2& pointSecond, const Vec2& centre, Real radius) {
   Meniscus m;
   m.first = first;
   m.second = second;
@@ -75,28 +78,40 @@ Meniscus makeMeniscus(int first, Real sFirst, const Vec2& pointFirst, int second
   const Vec2 dF = pointFirst - centre, dS = pointSecond - centre;
   m.startAngle = std::atan2(dF.y(), dF.x());
   m.sweep = wrapTwoPi(m.startAngle - std::atan2(dS.y(), dS.x()));
-  const int samples = std::max(3, static_cast<int>(std::ceil(m.sweep / arcStep)));
-  for (int k = 1; k < samples; ++k)
-    m.arcSamples.push_back(centre + radius * unitAt(m.startAngle - m.sweep * k / samples));
+  const int samples = std::max(4, static_cast<int>(std::ceil(m.sweep / kSampleStep)));
+  const Real step = -m.sweep / samples, c = std::cos(step), s = std::sin(step);
+  Vec2 u = dF / radius;
+  for (int k = 1; k < samples; ++k) {
+    u = Vec2(c * u.x() - s * u.y(), s * u.x() + c * u.y());
+    m.arcSamples.push_back(centre + radius * u);
+  }
   return m;
 }
 
 namespace {
 
-void appendArc(Ring& ring, const Meniscus& m, Real arcStep) {
-  ring.push_back(m.pointFirst);
-  const auto arc = areaPreservingArcInterior(m.centre, m.radius, m.startAngle, m.sweep, arcStep);
-  ring.insert(ring.end(), arc.begin(), arc.end());
-  ring.push_back(m.pointSecond);
+void appendChord(Bridge& b, const Meniscus& m) {
+  b.arcStarts.push_back(b.chords.size());
+  b.chords.push_back(m.pointFirst);
+  b.chords.push_back(m.pointSecond);
 }
 
 void appendClockwise(Ring& ring, const BoundaryWalk& walk, Real from, Real to) {
   for (std::size_t v : walk.verticesClockwise(from, to)) ring.push_back(walk.vertex(v));
 }
 
-void finish(Bridge& b) {
-  b.box = {b.ring[0], b.ring[0]};
-  for (const Vec2& p : b.ring) b.box.lo = b.box.lo.cwiseMin(p), b.box.hi = b.box.hi.cwiseMax(p);
+Real segmentArea(const Meniscus& m) {
+  return 0.5 * m.radius * m.radius * (m.sweep - std::sin(m.sweep));
+}
+
+// Area and box; false if the region is empty or wound the wrong way.
+bool finish(Bridge& b) {
+  b.area = signedArea(b.chords);
+  for (const Meniscus& m : b.menisci) b.area -= segmentArea(m);
+  if (!(b.area > 0)) return false;
+  b.box = {b.chords[0], b.chords[0]};
+  for (const Vec2& p : b.chords) b.box.lo = b.box.lo.cwiseMin(p), b.box.hi = b.box.hi.cwiseMax(p);
+  return true;
 }
 
 // The neck point reached first walking anticlockwise along F from F's contact; walking
@@ -126,9 +141,40 @@ Real distanceToNeck(const Meniscus& m, const BoundaryWalk& firstWalk,
   return dF + dS;
 }
 
+bool Bridge::contains(const Vec2& p) const {
+  if (p.x() < box.lo.x() || p.x() > box.hi.x() || p.y() < box.lo.y() || p.y() > box.hi.y())
+    return false;
+  // Inside the chord polygon and outside every meniscus's air disk (the segment it cuts off).
+  bool in = false;
+  for (std::size_t i = 0, j = chords.size() - 1; i < chords.size(); j = i++) {
+    const Vec2 &a = chords[i], &c = chords[j];
+    if ((a.y() > p.y()) != (c.y() > p.y()) &&
+        p.x() < (c.x() - a.x()) * (p.y() - a.y()) / (c.y() - a.y()) + a.x())
+      in = !in;
+  }
+  return in && std::all_of(menisci.begin(), menisci.end(), [&](const Meniscus& m) {
+           return (p - m.centre).squaredNorm() >= m.radius * m.radius;
+         });
+}
+
+const Ring& Bridge::ring(Real arcStep) const {
+  if (!ring_.empty()) return ring_;
+  ring_.reserve(chords.size() + 64);
+  for (std::size_t i = 0; i < chords.size(); ++i) {
+    ring_.push_back(chords[i]);
+    for (std::size_t k = 0; k < menisci.size(); ++k)
+      if (arcStarts[k] == i) {
+        const Meniscus& m = menisci[k];
+        const auto arc =
+            areaPreservingArcInterior(m.centre, m.radius, m.startAngle, m.sweep, arcStep);
+        ring_.insert(ring_.end(), arc.begin(), arc.end());
+      }
+  }
+  return ring_;
+}
+
 std::optional<Bridge> halfBridge(const Meniscus& m, const BoundaryWalk& firstWalk,
-                                 const BoundaryWalk& secondWalk, const PairNeck& neck,
-                                 Real arcStep) {
+                                 const BoundaryWalk& secondWalk, const PairNeck& neck) {
   Real dF, dS;
   const auto pick = nearestNeckPoint(m, firstWalk, secondWalk, neck, dF, dS);
   if (!pick || dF > 0.5 * firstWalk.perimeter() || dS > 0.5 * secondWalk.perimeter())
@@ -137,17 +183,17 @@ std::optional<Bridge> halfBridge(const Meniscus& m, const BoundaryWalk& firstWal
   Bridge b;
   b.menisci.push_back(m);
   b.wet = {{m.first, m.sFirst, dF}, {m.second, n.sSecond, dS}};
-  appendArc(b.ring, m, arcStep);
-  appendClockwise(b.ring, secondWalk, m.sSecond, n.sSecond);
-  b.ring.push_back(n.onSecond);
-  if ((n.onFirst - n.onSecond).squaredNorm() > 0) b.ring.push_back(n.onFirst);
-  appendClockwise(b.ring, firstWalk, n.sFirst, m.sFirst);
-  finish(b);
+  appendChord(b, m);
+  appendClockwise(b.chords, secondWalk, m.sSecond, n.sSecond);
+  b.chords.push_back(n.onSecond);
+  if ((n.onFirst - n.onSecond).squaredNorm() > 0) b.chords.push_back(n.onFirst);
+  appendClockwise(b.chords, firstWalk, n.sFirst, m.sFirst);
+  if (!finish(b)) return std::nullopt;
   return b;
 }
 
 std::optional<Bridge> fullBridge(const Meniscus& m, const Meniscus& twin, const BoundaryWalk& walkA,
-                                 const BoundaryWalk& walkB, Real arcStep) {
+                                 const BoundaryWalk& walkB) {
   // A is wet anticlockwise from m's first contact to twin's second; B from twin's first to m's
   // second.
   const Real wetA = walkA.ccwDistance(m.sFirst, twin.sSecond);
@@ -156,12 +202,11 @@ std::optional<Bridge> fullBridge(const Meniscus& m, const Meniscus& twin, const 
   Bridge b;
   b.menisci = {m, twin};
   b.wet = {{m.first, m.sFirst, wetA}, {twin.first, twin.sFirst, wetB}};
-  appendArc(b.ring, m, arcStep);
-  appendClockwise(b.ring, walkB, m.sSecond, twin.sFirst);
-  appendArc(b.ring, twin, arcStep);
-  appendClockwise(b.ring, walkA, twin.sSecond, m.sFirst);
-  if (signedArea(b.ring) <= 0) return std::nullopt;
-  finish(b);
+  appendChord(b, m);
+  appendClockwise(b.chords, walkB, m.sSecond, twin.sFirst);
+  appendChord(b, twin);
+  appendClockwise(b.chords, walkA, twin.sSecond, m.sFirst);
+  if (!finish(b)) return std::nullopt;
   return b;
 }
 

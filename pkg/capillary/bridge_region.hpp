@@ -47,7 +47,7 @@ struct Meniscus {
 };
 
 Meniscus makeMeniscus(int first, Real sFirst, const Vec2& pointFirst, int second, Real sSecond,
-                      const Vec2& pointSecond, const Vec2& centre, Real radius, Real arcStep);
+                      const Vec2& pointSecond, const Vec2& centre, Real radius);
 
 /// A wetted boundary stretch, anticlockwise from `start` [m].
 struct WetStretch {
@@ -55,22 +55,33 @@ struct WetStretch {
   Real start = 0, length = 0;
 };
 
-/// A water region closed by one or two menisci.
+/// A water region closed by one or two menisci: the anticlockwise polygon through the contact
+/// points and body vertices (`chords`, each meniscus replaced by its chord) minus the circular
+/// segment each meniscus cuts off it.
 struct Bridge {
   std::vector<Meniscus> menisci;
   std::vector<WetStretch> wet;
-  Ring ring;  ///< anticlockwise, arcs polygonised area-preservingly
-  Aabb box;
+  Ring chords;
+  std::vector<std::size_t> arcStarts;  ///< per meniscus: index in `chords` of its first contact
+  Real area = 0;                       ///< exact [m^2]
+  Aabb box;                            ///< of `chords`, which contains the region
+
+  /// True if p lies in the water region.
+  bool contains(const Vec2& p) const;
+  /// The region as a polygon, arcs polygonised area-preservingly (built on first use).
+  const Ring& ring(Real arcStep) const;
+
+ private:
+  mutable Ring ring_;
 };
 
 /// The half bridge one meniscus closes down to the neck; nothing if it winds the wrong way.
 std::optional<Bridge> halfBridge(const Meniscus& m, const BoundaryWalk& firstWalk,
-                                 const BoundaryWalk& secondWalk, const PairNeck& neck,
-                                 Real arcStep);
+                                 const BoundaryWalk& secondWalk, const PairNeck& neck);
 
 /// The full bridge between the menisci m (first A, second B) and twin (first B, second A).
 std::optional<Bridge> fullBridge(const Meniscus& m, const Meniscus& twin, const BoundaryWalk& walkA,
-                                 const BoundaryWalk& walkB, Real arcStep);
+                                 const BoundaryWalk& walkB);
 
 /// Distance walked from a meniscus to the neck along both bodies (to pick the meniscus nearest
 /// the neck among several candidates) [m].

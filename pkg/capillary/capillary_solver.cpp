@@ -86,40 +86,49 @@ CapillaryResult CapillarySolver::solveWaterArea(Real target, std::optional<Real>
   if (!finitePositive(target))
     throw inputError("water_area: must be a finite positive number (got ", target, ")");
   const auto pore = model_->poreArea();
-  if (pore && target > *pore)
-    throw inputError("water_area: ", target, " m^2 exceeds the pore area ", *pore, " m^2");
+  if (options_.domain && pore && target > *pore)
+    throw inputError("water_area: ", target, " m^2 exceeds the pore area ", *pore,
+                     " m^2 of the domain");
   if (guess && !finitePositive(*guess))
     throw inputError("guess_radius: must be a finite positive number (got ", *guess, ")");
 
+  // Bracket the root in x = ln r: step by a power law area ~ r^p fitted to the last two
+  // evaluations (p = 2 to start), overshooting by half so the next point usually brackets.
   const Real scale = model_->lengthScale();
-  const Real rMin = 1e-9 * scale, rMax = 1e2 * scale;
+  const Real xMin = std::log(1e-9 * scale), xMax = std::log(1e2 * scale);
   int evaluations = 0;
-  auto f = [&](Real r) {
+  auto excess = [&](Real x) {
     ++evaluations;
-    return model_->waterArea(r) - target;
+    return model_->waterArea(std::exp(x)) - target;
   };
-  // Bracket: step geometrically from the guess (small steps when warm-started).
-  Real a = guess ? std::clamp(*guess, rMin, rMax) : 1e-3 * scale;
-  const Real factor = guess ? 1.02 : 4.0;
-  Real fa = f(a);
-  Real b = a, fb = fa;
-  Real step = factor;
-  while ((fa > 0) == (fb > 0) && fb != 0) {
-    a = b, fa = fb;
-    b = fa < 0 ? a * step : a / step;
-    if (b > rMax || b < rMin) {
-      if (fa < 0)
-        throw inputError("water_area: ", target, " m^2 is more than the pores can hold (",
-                         target + fa, " m^2 at r = ", a, " m)");
-      throw inputError("water_area: ", target, " m^2 is too small to resolve (", target + fa,
-                       " m^2 at r = ", a, " m)");
+  Real x = guess ? std::clamp(std::log(*guess), xMin, xMax) : std::log(1e-2 * scale);
+  Real f = excess(x);
+  Real xOld = x, fOld = f;
+  for (bool first = true; f != 0; first = false) {
+    Real step = std::log(4.0);
+    if (f + target > 0) {
+      Real p = 2;
+      if (!first && fOld + target > 0 && fOld != f)
+        p = std::clamp(std::log((f + target) / (fOld + target)) / (x - xOld), 0.5, 4.0);
+      step = 1.5 * std::log(target / (f + target)) / p;
+      step = std::copysign(std::clamp(std::abs(step), 1e-6, std::log(16.0)), step);
     }
-    fb = f(b);
-    step *= step;  // widen quickly once the guess proved far off
+    xOld = x, fOld = f;
+    x += step;
+    if (x > xMax || x < xMin) {
+      if (fOld < 0)
+        throw inputError("water_area: ", target, " m^2 is more than the pores can hold (",
+                         fOld + target, " m^2 at r = ", std::exp(xOld), " m)");
+      throw inputError("water_area: ", target, " m^2 is too small to resolve (", fOld + target,
+                       " m^2 at r = ", std::exp(xOld), " m)");
+    }
+    f = excess(x);
+    if ((f > 0) != (fOld > 0)) break;
   }
-  const RootResult root = brent(f, std::min(a, b), a < b ? fa : fb, std::max(a, b), a < b ? fb : fa,
-                                options_.rootTolerance * std::min(a, b));
-  CapillaryResult out = model_->evaluate(root.x);
+  const bool ascending = xOld < x;
+  const RootResult root = brent(excess, ascending ? xOld : x, ascending ? fOld : f,
+                                ascending ? x : xOld, ascending ? f : fOld, options_.rootTolerance);
+  CapillaryResult out = model_->evaluate(std::exp(root.x));
   out.iterations = evaluations;
   out.areaMatched = std::abs(out.waterArea - target) <= 1e-6 * target;
   return out;

@@ -49,15 +49,18 @@ struct BodyCapillaryResult {
 
 /// What a capillary solve returns.
 struct CapillaryResult {
-  Real radius = 0;                 ///< meniscus radius r [m]
-  Real suction = 0;                ///< matric suction Sm = Ts / r [Pa]
-  Real waterArea = 0;              ///< water area (inside the domain, if one is given) [m^2]
-  std::optional<Real> poreArea;    ///< pore area used for Sr [m^2], if known
-  std::optional<Real> saturation;  ///< degree of saturation Sr = waterArea / poreArea [-]
-  int nMenisci = 0;                ///< menisci left after fusion
-  Real chi = 0;                    ///< sum wetted length / sum perimeter over grains [-]
-  int iterations = 0;              ///< water-area evaluations of the root finder (0: fixed r)
-  bool areaMatched = true;         ///< false when the target lies in a jump of area(r)
+  Real radius = 0;               ///< meniscus radius r [m]
+  Real suction = 0;              ///< matric suction Sm = Ts / r [Pa]
+  Real waterArea = 0;            ///< water area (inside the domain, if one is given) [m^2]
+  std::optional<Real> poreArea;  ///< pore area used for Sr [m^2], if known
+  /// Degree of saturation Sr = water in the pore space / poreArea [-]. The pore space is the
+  /// domain, else the void that bodies enclose (a box); water outside it (around a free
+  /// cluster) counts in waterArea but not in Sr.
+  std::optional<Real> saturation;
+  int nMenisci = 0;         ///< menisci left after fusion
+  Real chi = 0;             ///< sum wetted length / sum perimeter over grains [-]
+  int iterations = 0;       ///< water-area evaluations of the root finder (0: fixed r)
+  bool areaMatched = true;  ///< false when the target lies in a jump of area(r)
   std::vector<BodyCapillaryResult> bodies;
   std::vector<MeniscusResult> menisci;
   std::vector<WaterPolygon> water;  ///< the water distribution

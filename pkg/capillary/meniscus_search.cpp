@@ -14,12 +14,8 @@ constexpr Real kProbe = 1e-5;
 
 MeniscusSearch::MeniscusSearch(const std::vector<CapillaryBody>& bodies,
                                const std::vector<BoundaryWalk>& walks, const AabbGrid& bodyGrid,
-                               Real lengthScale, Real arcStep)
-    : bodies_(bodies),
-      walks_(walks),
-      grid_(bodyGrid),
-      lengthScale_(lengthScale),
-      arcStep_(arcStep) {}
+                               Real lengthScale)
+    : bodies_(bodies), walks_(walks), grid_(bodyGrid), lengthScale_(lengthScale) {}
 
 Real MeniscusSearch::contactParameter(int body, const CtPiece& piece, const Vec2& point) const {
   const BoundaryWalk& walk = walks_[static_cast<std::size_t>(body)];
@@ -80,8 +76,7 @@ MeniscusSearch::Found MeniscusSearch::find(int first, int second, Real radius,
                                      c.pointFirst);
     const Real sS = contactParameter(
         second, secondAnticlockwise[static_cast<std::size_t>(c.pieceSecond)], c.pointSecond);
-    Meniscus m = makeMeniscus(first, sF, c.pointFirst, second, sS, c.pointSecond, c.centre, radius,
-                              arcStep_);
+    Meniscus m = makeMeniscus(first, sF, c.pointFirst, second, sS, c.pointSecond, c.centre, radius);
     const Real distance = distanceToNeck(m, fw, sw, neck);
     if (!found.meniscus || distance < bestDistance) {
       bestDistance = distance;

@@ -16,7 +16,7 @@ namespace capnmm {
 class MeniscusSearch {
  public:
   MeniscusSearch(const std::vector<CapillaryBody>& bodies, const std::vector<BoundaryWalk>& walks,
-                 const AabbGrid& bodyGrid, Real lengthScale, Real arcStep);
+                 const AabbGrid& bodyGrid, Real lengthScale);
 
   /// What a search for one meniscus of a pair found.
   struct Found {
@@ -41,7 +41,6 @@ class MeniscusSearch {
   const std::vector<BoundaryWalk>& walks_;
   const AabbGrid& grid_;
   Real lengthScale_;
-  Real arcStep_;
 };
 
 }  // namespace capnmm

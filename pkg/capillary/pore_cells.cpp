@@ -2,7 +2,9 @@
 #include "capillary/pore_cells.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
+#include <tuple>
 
 #include "geometry/circle_geometry.hpp"
 
@@ -11,6 +13,41 @@ namespace capnmm {
 namespace {
 // Half width of a throat cut and its overshoot into the bodies, in grid units.
 constexpr double kSlitUnits = 8;
+
+// Distance from p to the nearest edge of the rings.
+Real distanceToRings(const std::vector<Ring>& rings, const Vec2& p) {
+  Real best = std::numeric_limits<Real>::infinity();
+  for (const Ring& ring : rings)
+    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+      const Vec2 e = ring[i] - ring[j];
+      const Real t = std::clamp((p - ring[j]).dot(e) / e.squaredNorm(), Real(0), Real(1));
+      best = std::min(best, (ring[j] + t * e - p).squaredNorm());
+    }
+  return std::sqrt(best);
+}
+
+// A point deep inside the region (coarse grid search, then local refinement) and its depth.
+std::pair<Vec2, Real> deepestPoint(const IntRegion& region, const IntegerFrame& frame,
+                                   const Aabb& box) {
+  std::vector<Ring> rings;
+  for (const auto& p : region.paths()) rings.push_back(frame.toRing(p));
+  Vec2 best = 0.5 * (box.lo + box.hi);
+  Real depth = 0;
+  Vec2 step = (box.hi - box.lo) / 8;
+  Vec2 lo = box.lo;
+  for (int level = 0; level < 4; ++level) {
+    for (int i = 0; i <= 8; ++i)
+      for (int j = 0; j <= 8; ++j) {
+        const Vec2 p = lo + Vec2(i * step.x(), j * step.y());
+        if (!region.contains(frame.toInt(p))) continue;
+        const Real d = distanceToRings(rings, p);
+        if (d > depth) depth = d, best = p;
+      }
+    lo = best - step;
+    step /= 4;
+  }
+  return {best, depth};
+}
 
 bool segmentHitsBody(const Vec2& a, const Vec2& b, const ConvexPolygon& shape) {
   const Vec2 mid = 0.5 * (a + b);
@@ -77,6 +114,7 @@ PoreCells::PoreCells(const std::vector<CapillaryBody>& bodies, const std::vector
         cell.open = true;
     }
     cell.area = frame.area(r.paths());
+    std::tie(cell.deepPoint, cell.depth) = deepestPoint(r, frame, cell.box);
     cell.region = std::move(r);
     cells_.push_back(std::move(cell));
   }

@@ -20,9 +20,11 @@ namespace capnmm {
 /// One cell of the pore space.
 struct PoreCell {
   IntRegion region;
-  Aabb box;           ///< [m]
-  bool open = false;  ///< reaches the border of the domain-free margin (the open outside)
-  Real area = 0;      ///< [m^2]
+  Aabb box;              ///< [m]
+  bool open = false;     ///< reaches the border of the domain-free margin (the open outside)
+  Real area = 0;         ///< [m^2]
+  Vec2 deepPoint{0, 0};  ///< a point far from the cell's boundary [m]
+  Real depth = 0;        ///< its distance to the boundary: an air disk this large fits [m]
 };
 
 /// A gap between two bodies, cut across the void.

@@ -2,6 +2,9 @@
 #include "capillary/region_ops.hpp"
 
 #include <algorithm>
+#include <boost/polygon/point_data.hpp>
+#include <boost/polygon/segment_data.hpp>
+#include <boost/polygon/voronoi.hpp>
 #include <cmath>
 
 namespace capnmm {
@@ -106,13 +109,81 @@ std::vector<IntRegion> regions(const IntPaths& paths) {
   return out;
 }
 
+namespace {
+
+using LocalPoint = boost::polygon::point_data<int>;
+using LocalSegment = boost::polygon::segment_data<int>;
+
+Real distanceToSegment(double x, double y, const LocalSegment& s) {
+  const double ax = s.low().x(), ay = s.low().y(), bx = s.high().x(), by = s.high().y();
+  const double ex = bx - ax, ey = by - ay, len2 = ex * ex + ey * ey;
+  double t = len2 > 0 ? ((x - ax) * ex + (y - ay) * ey) / len2 : 0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(x - ax - t * ex, y - ay - t * ey);
+}
+
+}  // namespace
+
 bool diskFits(const IntRegion& region, double radius) {
-  ClipperOffset offset;
-  offset.AddPaths(region.paths(), jtRound, etClosedPolygon);
-  offset.ArcTolerance = std::max(1.0, radius * 1e-4);
-  IntPaths shrunk;
-  offset.Execute(shrunk, -radius);
-  return !shrunk.empty();
+  // The largest disk inside a polygonal region is centred on a vertex of the Voronoi diagram
+  // of its boundary segments. The diagram (Boost.Polygon) needs 32-bit coordinates: map the
+  // region's box onto a 2^30 grid, and let Clipper make the mapped rings simple again.
+  cInt x0 = region.outer[0].X, y0 = region.outer[0].Y, x1 = x0, y1 = y0;
+  for (const IntPoint& p : region.outer)
+    x0 = std::min(x0, p.X), y0 = std::min(y0, p.Y), x1 = std::max(x1, p.X), y1 = std::max(y1, p.Y);
+  const double span = static_cast<double>(std::max<cInt>(std::max(x1 - x0, y1 - y0), 1));
+  const double toLocal = std::min(1.0, 1073741824.0 / span);
+  if (2 * radius * toLocal > span * toLocal + 2) return false;  // wider than the region
+  IntPaths mapped;
+  for (const Path& path : region.paths()) {
+    Path m;
+    for (const IntPoint& p : path)
+      m.emplace_back(static_cast<cInt>(std::llround((p.X - x0) * toLocal)),
+                     static_cast<cInt>(std::llround((p.Y - y0) * toLocal)));
+    mapped.push_back(std::move(m));
+  }
+  mapped = unite(mapped);
+  std::vector<LocalSegment> segments;
+  for (const Path& path : mapped)
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const IntPoint& a = path[i];
+      const IntPoint& b = path[(i + 1) % path.size()];
+      if (a.X == b.X && a.Y == b.Y) continue;
+      segments.emplace_back(LocalPoint(static_cast<int>(a.X), static_cast<int>(a.Y)),
+                            LocalPoint(static_cast<int>(b.X), static_cast<int>(b.Y)));
+    }
+  if (segments.size() < 3) return false;
+  boost::polygon::voronoi_diagram<double> diagram;
+  boost::polygon::construct_voronoi(segments.begin(), segments.end(), &diagram);
+  const double need = radius * toLocal;
+  for (const auto& vertex : diagram.vertices()) {
+    const auto* cell = vertex.incident_edge()->cell();
+    const LocalSegment& site = segments[cell->source_index()];
+    double clearance;
+    if (cell->contains_point()) {
+      const LocalPoint& q =
+          cell->source_category() == boost::polygon::SOURCE_CATEGORY_SEGMENT_START_POINT
+              ? site.low()
+              : site.high();
+      clearance = std::hypot(vertex.x() - q.x(), vertex.y() - q.y());
+    } else {
+      clearance = distanceToSegment(vertex.x(), vertex.y(), site);
+    }
+    if (clearance < need) continue;
+    const IntPoint centre(static_cast<cInt>(std::llround(vertex.x())),
+                          static_cast<cInt>(std::llround(vertex.y())));
+    int inside = 0;
+    for (const Path& path : mapped) {
+      const int in = PointInPolygon(centre, path);
+      if (in == -1) {
+        inside = 0;
+        break;
+      }
+      if (in == 1) inside += Orientation(path) ? 1 : -1;
+    }
+    if (inside > 0) return true;
+  }
+  return false;
 }
 
 }  // namespace capnmm

@@ -72,8 +72,7 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
   lengthScale_ = (all.hi - all.lo).norm();
   const Real cell = suggestedCellSize(boxes, 1e-6 * lengthScale_);
   bodyGrid_ = std::make_unique<AabbGrid>(boxes, cell);
-  search_ = std::make_unique<MeniscusSearch>(bodies_, walks_, *bodyGrid_, lengthScale_,
-                                             options_.arcAngleStep);
+  search_ = std::make_unique<MeniscusSearch>(bodies_, walks_, *bodyGrid_, lengthScale_);
 
   if (options_.domain) {
     domainShape_ = std::make_unique<ConvexPolygon>(*options_.domain, "domain");
@@ -116,7 +115,7 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
     Real enclosed = 0;
     for (const auto& c : cells_->cells())
       if (!c.open) enclosed += c.area;
-    if (enclosed > 0) poreArea_ = enclosed;
+    if (enclosed > 0) poreArea_ = enclosed, poreIsEnclosure_ = true;
   }
 }
 
@@ -160,7 +159,7 @@ std::vector<Bridge> WaterModel::findBridges(Real radius) const {
     const BoundaryWalk& wi = walks_[static_cast<std::size_t>(i)];
     const BoundaryWalk& wj = walks_[static_cast<std::size_t>(j)];
     if (!n.overlapping && n.gap > touching && one.meniscus && two.meniscus) {
-      if (auto b = fullBridge(*one.meniscus, *two.meniscus, wi, wj, options_.arcAngleStep))
+      if (auto b = fullBridge(*one.meniscus, *two.meniscus, wi, wj))
         bridges.push_back(std::move(*b));
       continue;
     }
@@ -168,11 +167,9 @@ std::vector<Bridge> WaterModel::findBridges(Real radius) const {
     // when the twin meniscus is blocked by a third body (whose own bridges close the pore).
     const bool closedNeck = n.overlapping || n.gap <= touching;
     if (one.meniscus && (closedNeck || two.blockedByOther))
-      if (auto b = halfBridge(*one.meniscus, wi, wj, n, options_.arcAngleStep))
-        bridges.push_back(std::move(*b));
+      if (auto b = halfBridge(*one.meniscus, wi, wj, n)) bridges.push_back(std::move(*b));
     if (two.meniscus && (closedNeck || one.blockedByOther))
-      if (auto b = halfBridge(*two.meniscus, wj, wi, back, options_.arcAngleStep))
-        bridges.push_back(std::move(*b));
+      if (auto b = halfBridge(*two.meniscus, wj, wi, back)) bridges.push_back(std::move(*b));
   }
   return bridges;
 }
@@ -183,14 +180,9 @@ bool stretchesOverlap(const WetStretch& a, const WetStretch& b, const BoundaryWa
   return w.ccwDistance(a.start, b.start) < a.length || w.ccwDistance(b.start, a.start) < b.length;
 }
 
-bool pointInBridge(const Bridge& b, const Vec2& p) {
-  return b.box.lo.x() <= p.x() && p.x() <= b.box.hi.x() && b.box.lo.y() <= p.y() &&
-         p.y() <= b.box.hi.y() && insideRing(b.ring, p);
-}
-
 bool meniscusInside(const Meniscus& m, const Bridge& other) {
   return std::any_of(m.arcSamples.begin(), m.arcSamples.end(),
-                     [&](const Vec2& p) { return pointInBridge(other, p); });
+                     [&](const Vec2& p) { return other.contains(p); });
 }
 
 int findRoot(std::vector<int>& parent, int i) {
@@ -265,9 +257,9 @@ IntPaths WaterModel::clusterWater(const Distribution& d, const std::vector<int>&
   IntPaths rings;
   bool inside = true;
   for (int k : cluster) {
-    const Ring& ring = d.bridges[static_cast<std::size_t>(k)].ring;
-    rings.push_back(frame_->toPath(ring));
-    inside = inside && insideDomain(ring);
+    const Bridge& b = d.bridges[static_cast<std::size_t>(k)];
+    rings.push_back(frame_->toPath(b.ring(options_.arcAngleStep)));
+    inside = inside && insideDomain(b.chords);
   }
   IntPaths water = unite(rings);
   return inside ? water : intersect(water, domain_);
@@ -275,28 +267,50 @@ IntPaths WaterModel::clusterWater(const Distribution& d, const std::vector<int>&
 
 Real WaterModel::clusterArea(const Distribution& d, const std::vector<int>& cluster) const {
   if (cluster.size() == 1) {
-    const Ring& ring = d.bridges[static_cast<std::size_t>(cluster.front())].ring;
-    if (insideDomain(ring)) return std::abs(signedArea(ring));
+    const Bridge& b = d.bridges[static_cast<std::size_t>(cluster.front())];
+    if (insideDomain(b.chords)) return b.area;
   }
   return frame_->area(clusterWater(d, cluster));
 }
 
 bool WaterModel::airDiskIsClear(int bridge, const Meniscus& m, const Distribution& d,
                                 const AabbGrid& bridgeGrid, Real radius) const {
-  const Real reach = radius * (1 - 1e-9);
-  const Aabb box{m.centre - Vec2(radius, radius), m.centre + Vec2(radius, radius)};
-  for (int b : bodyGrid_->query(box)) {
-    if (b == m.first || b == m.second) continue;  // met at the contact angle by construction
-    if (bodies_[static_cast<std::size_t>(b)].shape.signedDistance(m.centre) < reach) return false;
+  // The air disk of radius r touching both bodies near the meniscus: its centre is the
+  // meniscus centre for theta = 0, found by Newton's method on dist(o, F) = dist(o, S) = r.
+  const ConvexPolygon& f = bodies_[static_cast<std::size_t>(m.first)].shape;
+  const ConvexPolygon& s = bodies_[static_cast<std::size_t>(m.second)].shape;
+  Vec2 o = m.centre;
+  for (int it = 0; it < 8; ++it) {
+    const Vec2 gf = o - f.closestBoundaryPoint(o), gs = o - s.closestBoundaryPoint(o);
+    const Real df = gf.norm(), ds = gs.norm();
+    if (std::abs(df - radius) <= 1e-9 * radius && std::abs(ds - radius) <= 1e-9 * radius) break;
+    const Vec2 uf = gf / df, us = gs / ds;
+    const Real det = cross(uf, us);
+    if (!(std::abs(det) > 1e-9) || it == 7) return false;
+    // Solve [uf; us] * step = [df - r; ds - r].
+    const Vec2 step((us.y() * (df - radius) - uf.y() * (ds - radius)) / det,
+                    (uf.x() * (ds - radius) - us.x() * (df - radius)) / det);
+    o -= step;
   }
+  const Real reach = radius * (1 - 1e-9);
+  const Aabb box{o - Vec2(radius, radius), o + Vec2(radius, radius)};
+  for (int b : bodyGrid_->query(box))
+    if (bodies_[static_cast<std::size_t>(b)].shape.signedDistance(o) < reach) return false;
+  return diskClearOfBridges(o, radius, d, bridgeGrid, bridge);
+}
+
+bool WaterModel::diskClearOfBridges(const Vec2& o, Real radius, const Distribution& d,
+                                    const AabbGrid& bridgeGrid, int skip) const {
+  const Real reach = radius * (1 - 1e-9);
+  const Aabb box{o - Vec2(radius, radius), o + Vec2(radius, radius)};
   for (int k : bridgeGrid.query(box)) {
-    if (k == bridge) continue;
-    const Ring& ring = d.bridges[static_cast<std::size_t>(k)].ring;
-    if (insideRing(ring, m.centre)) return false;
+    if (k == skip) continue;
+    const Ring& ring = d.bridges[static_cast<std::size_t>(k)].ring(options_.arcAngleStep);
+    if (insideRing(ring, o)) return false;
     for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
       const Vec2 e = ring[i] - ring[j];
-      const Real t = std::clamp((m.centre - ring[j]).dot(e) / e.squaredNorm(), Real(0), Real(1));
-      if ((ring[j] + t * e - m.centre).squaredNorm() < reach * reach) return false;
+      const Real t = std::clamp((o - ring[j]).dot(e) / e.squaredNorm(), Real(0), Real(1));
+      if ((ring[j] + t * e - o).squaredNorm() < reach * reach) return false;
     }
   }
   return true;
@@ -351,6 +365,12 @@ void WaterModel::fillPores(Real radius, Distribution& d) const {
     if (std::any_of(pocket.begin(), pocket.end(),
                     [&](int c) { return kept[static_cast<std::size_t>(c)]; }))
       continue;
+    // Quick answer: a cell of the pocket whose deepest point holds an air disk clear of water.
+    const bool roomy = std::any_of(pocket.begin(), pocket.end(), [&](int c) {
+      const PoreCell& cell = cells[static_cast<std::size_t>(c)];
+      return cell.depth >= radius && diskClearOfBridges(cell.deepPoint, radius, d, bridgeGrid, -1);
+    });
+    if (roomy) continue;
     IntPaths air;
     Aabb box = cells[static_cast<std::size_t>(pocket.front())].box;
     for (int c : pocket) {
@@ -362,7 +382,8 @@ void WaterModel::fillPores(Real radius, Distribution& d) const {
     }
     IntPaths wedges;
     for (int k : bridgeGrid.query(box))
-      wedges.push_back(frame_->toPath(d.bridges[static_cast<std::size_t>(k)].ring));
+      wedges.push_back(
+          frame_->toPath(d.bridges[static_cast<std::size_t>(k)].ring(options_.arcAngleStep)));
     const bool dryCell = wedges.empty() && pocket.size() == 1;
     auto& fit = cellFit_[static_cast<std::size_t>(pocket.front())];
     if (dryCell && radius <= fit.first) continue;
@@ -399,7 +420,17 @@ WaterModel::Distribution WaterModel::distribute(Real radius) const {
   Distribution d;
   d.bridges = findBridges(radius);
   clusterOverlaps(d);
-  for (const auto& cluster : d.clusters) d.area += clusterArea(d, cluster);
+  for (const auto& cluster : d.clusters) {
+    const Real area = clusterArea(d, cluster);
+    d.area += area;
+    if (poreIsEnclosure_) {
+      // A point of the water just past the first meniscus tells the cell it lies in.
+      const Meniscus& m = d.bridges[static_cast<std::size_t>(cluster.front())].menisci.front();
+      const Vec2 inWater = m.centre + (1 + 1e-6) * radius * unitAt(m.startAngle - 0.5 * m.sweep);
+      const int c = cells_->cellAt(frame_->toInt(inWater));
+      if (c < 0 || cells_->cells()[static_cast<std::size_t>(c)].open) d.openArea += area;
+    }
+  }
   fillPores(radius, d);
   return d;
 }
@@ -413,7 +444,7 @@ CapillaryResult WaterModel::evaluate(Real radius) const {
   out.suction = options_.surfaceTension / radius;
   out.waterArea = d.area;
   out.poreArea = poreArea_;
-  if (poreArea_) out.saturation = out.waterArea / *poreArea_;
+  if (poreArea_) out.saturation = (out.waterArea - d.openArea) / *poreArea_;
   for (std::size_t k = 0; k < d.bridges.size(); ++k)
     for (std::size_t i = 0; i < d.bridges[k].menisci.size(); ++i) {
       if (d.fused[k][i]) continue;
@@ -428,7 +459,13 @@ CapillaryResult WaterModel::evaluate(Real radius) const {
       out.water.push_back(std::move(w));
     }
   };
-  for (const auto& cluster : d.clusters) addRegions(clusterWater(d, cluster));
+  for (const auto& cluster : d.clusters) {
+    const Bridge& b = d.bridges[static_cast<std::size_t>(cluster.front())];
+    if (cluster.size() == 1 && insideDomain(b.chords))
+      out.water.push_back({b.ring(options_.arcAngleStep), {}});
+    else
+      addRegions(clusterWater(d, cluster));
+  }
   for (const auto& pocket : d.filled) addRegions(pocket.paths());
   addForces(d, radius, out);
   return out;

@@ -43,6 +43,7 @@ class WaterModel {
     std::vector<std::vector<char>> fused;    ///< per bridge, per meniscus
     std::vector<std::vector<int>> clusters;  ///< bridges whose water overlaps
     Real area = 0;
+    Real openArea = 0;              ///< of it, outside the enclosed pore space
     std::vector<IntRegion> filled;  ///< filled air pockets
   };
   Distribution distribute(Real radius) const;
@@ -52,10 +53,13 @@ class WaterModel {
   Real clusterArea(const Distribution& d, const std::vector<int>& cluster) const;
   IntPaths clusterWater(const Distribution& d, const std::vector<int>& cluster) const;
   void fillPores(Real radius, Distribution& d) const;
-  /// True if the air disk of a surviving meniscus (radius r about its centre) meets no other
-  /// body and no other wedge: then its pore still holds an air disk of radius r.
+  /// True if the air disk of radius r that touches both bodies of a surviving meniscus meets no
+  /// body and no other bridge: then its pore still holds an air disk of radius r.
   bool airDiskIsClear(int bridge, const Meniscus& m, const Distribution& d,
                       const AabbGrid& bridgeGrid, Real radius) const;
+  /// True if the disk (o, r) meets no bridge other than `skip`.
+  bool diskClearOfBridges(const Vec2& o, Real radius, const Distribution& d,
+                          const AabbGrid& bridgeGrid, int skip) const;
   bool insideDomain(const Ring& ring) const;
   void addForces(const Distribution& d, Real radius, CapillaryResult& out) const;
 
@@ -71,6 +75,7 @@ class WaterModel {
   std::unique_ptr<ConvexPolygon> domainShape_;
   std::unique_ptr<PoreCells> cells_;
   std::optional<Real> poreArea_;
+  bool poreIsEnclosure_ = false;  ///< pore space = cells enclosed by bodies (no domain given)
   mutable std::unordered_map<long long, PairNeck> necks_;
   /// Per cell: largest r known to fit an air disk, smallest known not to (dry cells) [m].
   mutable std::vector<std::pair<Real, Real>> cellFit_;

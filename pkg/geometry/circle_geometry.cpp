@@ -78,7 +78,12 @@ std::vector<Vec2> areaPreservingArcInterior(const Vec2& centre, Real radius, Rea
   const Real rho = a > 0 ? (-b + std::sqrt(b * b - 4 * a * c)) / (2 * a) : -c / b;
   std::vector<Vec2> out;
   out.reserve(static_cast<std::size_t>(n - 1));
-  for (int k = 1; k < n; ++k) out.push_back(centre + rho * unitAt(fromAngle - k * delta));
+  const Real cd = std::cos(delta);
+  Vec2 u = unitAt(fromAngle);
+  for (int k = 1; k < n; ++k) {
+    u = Vec2(cd * u.x() + s * u.y(), -s * u.x() + cd * u.y());  // clockwise by delta
+    out.push_back(centre + rho * u);
+  }
   return out;
 }
 

@@ -14,6 +14,7 @@
 
 #include <cstdio>
 
+#include "core/errors.hpp"
 #include "scenes.hpp"
 
 namespace capnmm {
@@ -130,6 +131,31 @@ TEST(FourDiskCluster, CentralPoreFillsAboveInscribedRadius) {
   const CapillaryResult res = solver.solveRadius(r);
   EXPECT_LT(relErr(res.waterArea, expected), 0.005) << res.waterArea << " vs " << expected;
   EXPECT_EQ(res.nMenisci, 4);
+}
+
+TEST(FourDiskCluster, SaturationWithoutDomainCountsOnlyTheEnclosedPore) {
+  // No domain: the pore space is the void the grains enclose (the central pore); the outer
+  // wedges count in the water area but not in Sr, which stays <= 1
+  const CapillarySolver solver = clusterSolver();
+  const Real pore = reference::fourPolygonsPoreArea(kR, kSides);
+  ASSERT_TRUE(solver.poreArea().has_value());
+  EXPECT_LT(relErr(*solver.poreArea(), pore), 1e-9);
+  const Real r = 0.25 * kR;
+  const Real wedge = polygonPairWedge(kR, kSides, 0.0, r, kTs).area;
+  const CapillaryResult pendular = solver.solveRadius(r);
+  EXPECT_LT(relErr(pendular.waterArea, 8 * wedge), 0.005);
+  EXPECT_LT(relErr(*pendular.saturation, 4 * wedge / pore), 0.005);
+  const CapillaryResult full = solver.solveRadius(0.5 * kR);
+  EXPECT_NEAR(*full.saturation, 1.0, 1e-6);
+  // a volume target above the enclosed pore area is reachable: the outer wedges hold the rest
+  const CapillaryResult res = solver.solveWaterArea(full.waterArea);
+  EXPECT_LT(relErr(res.waterArea, full.waterArea), 1e-6);
+}
+
+TEST(FourDiskCluster, TargetAboveTheDomainPoreAreaIsAnError) {
+  const CapillarySolver solver = clusterSolver(scene::squareRing(-kR, -kR, kR, kR));
+  const Real pore = reference::fourPolygonsPoreArea(kR, kSides);
+  EXPECT_THROW(solver.solveWaterArea(1.01 * pore), InputError);
 }
 
 }  // namespace
