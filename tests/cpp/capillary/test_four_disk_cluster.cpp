@@ -3,8 +3,9 @@
 // regular 36-gons (vertices on circles of radius R = 1e-5 m, vertex at angle 0) in a 2x2 square,
 // theta = 0, against the exact 36-gon geometry of doc/derivations.md §3-§4.
 //
-// Polygon vs disk: the 36-gon holds noticeably more water than the disk at the same r (its boundary
-// lies inside the circle and the two touch vertex to vertex in a 10-degree wedge): per meniscus
+// Polygon vs disk: over the radii tested here the 36-gon holds more water than the disk at the
+// same r (the two touch vertex to vertex in a 10-degree wedge; below r = 0.0068 R the wedge
+// holds less than the disk's cusp): per meniscus
 // +25 % at r = 0.01 R, +9 % at 0.03 R, +9 % at 0.15 R, +2.3 % at 0.25 R, +4.5 % at 0.33 R,
 // +1.1 % at 0.40 R (reference::polygonPairWedge vs reference::touchingDisksMeniscusArea). The
 // disk formula therefore holds nowhere in the pendular range to 1 %, and only the exact 36-gon
