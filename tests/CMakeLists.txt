@@ -23,3 +23,9 @@ set_tests_properties(
   PROPERTIES ENVIRONMENT
              "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CAPNMM_CLI=$<TARGET_FILE:capnmm_cli>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
              TIMEOUT 1800)
+
+# Benchmarks (not tests): tests/bench/, results in doc/benchmarks.md.
+add_executable(capnmm_bench_capillary ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_capillary.cpp)
+target_link_libraries(capnmm_bench_capillary PRIVATE capnmm_capillary)
+target_include_directories(capnmm_bench_capillary PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)
+set_target_properties(capnmm_bench_capillary PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CAPNMM_BIN_DIR})

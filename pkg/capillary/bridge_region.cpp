@@ -88,6 +88,19 @@ Meniscus makeMeniscus(int first, Real sFirst, const Vec2& pointFirst, int second
   return m;
 }
 
+bool menisciCross(const Meniscus& a, const Meniscus& b) {
+  // As anticlockwise arcs: from the second contact back to the first.
+  const Arc arcA{a.centre, a.radius, a.startAngle - a.sweep, a.sweep};
+  const Arc arcB{b.centre, b.radius, b.startAngle - b.sweep, b.sweep};
+  const Real tol = 1e-9 * std::max(a.radius, b.radius);
+  for (const Vec2& x : intersectArcs(arcA, arcB, 0)) {
+    const bool atEnd = (x - a.pointFirst).norm() < tol || (x - a.pointSecond).norm() < tol ||
+                       (x - b.pointFirst).norm() < tol || (x - b.pointSecond).norm() < tol;
+    if (!atEnd) return true;
+  }
+  return false;
+}
+
 namespace {
 
 void appendChord(Bridge& b, const Meniscus& m) {
@@ -157,24 +170,25 @@ bool Bridge::contains(const Vec2& p) const {
          });
 }
 
-const Ring& Bridge::ring(Real arcStep) const {
-  if (!ring_.empty()) return ring_;
-  ring_.reserve(chords.size() + 64);
+Ring Bridge::polygon(Real arcStep) const {
+  Ring ring;
+  ring.reserve(chords.size() + 64);
   for (std::size_t i = 0; i < chords.size(); ++i) {
-    ring_.push_back(chords[i]);
+    ring.push_back(chords[i]);
     for (std::size_t k = 0; k < menisci.size(); ++k)
       if (arcStarts[k] == i) {
         const Meniscus& m = menisci[k];
         const auto arc =
             areaPreservingArcInterior(m.centre, m.radius, m.startAngle, m.sweep, arcStep);
-        ring_.insert(ring_.end(), arc.begin(), arc.end());
+        ring.insert(ring.end(), arc.begin(), arc.end());
       }
   }
-  return ring_;
+  return ring;
 }
 
 std::optional<Bridge> halfBridge(const Meniscus& m, const BoundaryWalk& firstWalk,
-                                 const BoundaryWalk& secondWalk, const PairNeck& neck) {
+                                 const BoundaryWalk& secondWalk, const PairNeck& neck,
+                                 bool acrossGap) {
   Real dF, dS;
   const auto pick = nearestNeckPoint(m, firstWalk, secondWalk, neck, dF, dS);
   if (!pick || dF > 0.5 * firstWalk.perimeter() || dS > 0.5 * secondWalk.perimeter())
@@ -187,6 +201,12 @@ std::optional<Bridge> halfBridge(const Meniscus& m, const BoundaryWalk& firstWal
   appendClockwise(b.chords, secondWalk, m.sSecond, n.sSecond);
   b.chords.push_back(n.onSecond);
   if ((n.onFirst - n.onSecond).squaredNorm() > 0) b.chords.push_back(n.onFirst);
+  if (acrossGap) {
+    // The water lies left of the neck run from S to F; the point across lies right of it.
+    const Vec2 across = n.onFirst - n.onSecond;
+    b.acrossGap = true;
+    b.acrossNeck = 0.5 * (n.onFirst + n.onSecond) + 1e-6 * perpRight(across);
+  }
   appendClockwise(b.chords, firstWalk, n.sFirst, m.sFirst);
   if (!finish(b)) return std::nullopt;
   return b;
@@ -199,6 +219,8 @@ std::optional<Bridge> fullBridge(const Meniscus& m, const Meniscus& twin, const 
   const Real wetA = walkA.ccwDistance(m.sFirst, twin.sSecond);
   const Real wetB = walkB.ccwDistance(twin.sFirst, m.sSecond);
   if (wetA > 0.5 * walkA.perimeter() || wetB > 0.5 * walkB.perimeter()) return std::nullopt;
+  // Below the radius where a bridge can span the gap the two menisci cross in the neck.
+  if (menisciCross(m, twin)) return std::nullopt;
   Bridge b;
   b.menisci = {m, twin};
   b.wet = {{m.first, m.sFirst, wetA}, {twin.first, twin.sFirst, wetB}};

@@ -49,6 +49,9 @@ struct Meniscus {
 Meniscus makeMeniscus(int first, Real sFirst, const Vec2& pointFirst, int second, Real sSecond,
                       const Vec2& pointSecond, const Vec2& centre, Real radius);
 
+/// True if the two menisci's arcs cross away from their contact points.
+bool menisciCross(const Meniscus& a, const Meniscus& b);
+
 /// A wetted boundary stretch, anticlockwise from `start` [m].
 struct WetStretch {
   int body = -1;
@@ -65,19 +68,22 @@ struct Bridge {
   std::vector<std::size_t> arcStarts;  ///< per meniscus: index in `chords` of its first contact
   Real area = 0;                       ///< exact [m^2]
   Aabb box;                            ///< of `chords`, which contains the region
+  /// A half closed across a gap stands only if the pore across its neck fills with water.
+  bool acrossGap = false;
+  Vec2 acrossNeck{0, 0};  ///< a point just across the neck from the water
 
   /// True if p lies in the water region.
   bool contains(const Vec2& p) const;
-  /// The region as a polygon, arcs polygonised area-preservingly (built on first use).
-  const Ring& ring(Real arcStep) const;
-
- private:
-  mutable Ring ring_;
+  /// The region as a polygon, arcs polygonised area-preservingly with at most `arcStep` [rad]
+  /// per chord.
+  Ring polygon(Real arcStep) const;
 };
 
 /// The half bridge one meniscus closes down to the neck; nothing if it winds the wrong way.
+/// `acrossGap`: the neck spans a gap (the half is conditional, see Bridge::acrossGap).
 std::optional<Bridge> halfBridge(const Meniscus& m, const BoundaryWalk& firstWalk,
-                                 const BoundaryWalk& secondWalk, const PairNeck& neck);
+                                 const BoundaryWalk& secondWalk, const PairNeck& neck,
+                                 bool acrossGap);
 
 /// The full bridge between the menisci m (first A, second B) and twin (first B, second A).
 std::optional<Bridge> fullBridge(const Meniscus& m, const Meniscus& twin, const BoundaryWalk& walkA,

@@ -12,6 +12,9 @@ namespace capnmm {
 
 namespace {
 
+// The volume-controlled solve stops once the water area matches the target this closely [-].
+constexpr Real kAreaTolerance = 1e-7;
+
 bool finitePositive(Real x) { return std::isfinite(x) && x > 0; }
 
 void validateOptions(const CapillaryOptions& o) {
@@ -93,7 +96,8 @@ CapillaryResult CapillarySolver::solveWaterArea(Real target, std::optional<Real>
     throw inputError("guess_radius: must be a finite positive number (got ", *guess, ")");
 
   // Bracket the root in x = ln r: step by a power law area ~ r^p fitted to the last two
-  // evaluations (p = 2 to start), overshooting by half so the next point usually brackets.
+  // evaluations (p = 2 to start), overshooting by a fifth so the next point usually brackets,
+  // and never by more than a factor 4 in r (evaluations at large r are the expensive ones).
   const Real scale = model_->lengthScale();
   const Real xMin = std::log(1e-9 * scale), xMax = std::log(1e2 * scale);
   int evaluations = 0;
@@ -101,7 +105,9 @@ CapillaryResult CapillarySolver::solveWaterArea(Real target, std::optional<Real>
     ++evaluations;
     return model_->waterArea(std::exp(x)) - target;
   };
-  Real x = guess ? std::clamp(std::log(*guess), xMin, xMax) : std::log(1e-2 * scale);
+  // Cold start from small menisci (a hundredth of a typical body), where evaluations are cheap.
+  Real x =
+      guess ? std::clamp(std::log(*guess), xMin, xMax) : std::log(1e-2 * model_->typicalSize());
   Real f = excess(x);
   Real xOld = x, fOld = f;
   for (bool first = true; f != 0; first = false) {
@@ -110,8 +116,8 @@ CapillaryResult CapillarySolver::solveWaterArea(Real target, std::optional<Real>
       Real p = 2;
       if (!first && fOld + target > 0 && fOld != f)
         p = std::clamp(std::log((f + target) / (fOld + target)) / (x - xOld), 0.5, 4.0);
-      step = 1.5 * std::log(target / (f + target)) / p;
-      step = std::copysign(std::clamp(std::abs(step), 1e-6, std::log(16.0)), step);
+      step = 1.2 * std::log(target / (f + target)) / p;
+      step = std::copysign(std::clamp(std::abs(step), 1e-6, std::log(4.0)), step);
     }
     xOld = x, fOld = f;
     x += step;
@@ -126,8 +132,9 @@ CapillaryResult CapillarySolver::solveWaterArea(Real target, std::optional<Real>
     if ((f > 0) != (fOld > 0)) break;
   }
   const bool ascending = xOld < x;
-  const RootResult root = brent(excess, ascending ? xOld : x, ascending ? fOld : f,
-                                ascending ? x : xOld, ascending ? f : fOld, options_.rootTolerance);
+  const RootResult root =
+      brent(excess, ascending ? xOld : x, ascending ? fOld : f, ascending ? x : xOld,
+            ascending ? f : fOld, options_.rootTolerance, kAreaTolerance * target);
   CapillaryResult out = model_->evaluate(std::exp(root.x));
   out.iterations = evaluations;
   out.areaMatched = std::abs(out.waterArea - target) <= 1e-6 * target;

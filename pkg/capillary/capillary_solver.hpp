@@ -20,7 +20,9 @@ struct CapillaryOptions {
   std::optional<Ring> domain;     ///< if given, water and pore area are counted inside it
   Real maxOverlap = 0.05;         ///< allowed overlap area / smaller body area [-]
   Real arcAngleStep = 0.02;       ///< largest angle per chord when arcs become polygons [rad]
-  Real rootTolerance = 1e-10;     ///< relative tolerance on r of the volume-controlled solve
+  /// Volume control: relative tolerance on r where area(r) jumps across the target (a pore
+  /// filling); elsewhere the solve stops when the area matches to 1e-7 [-].
+  Real rootTolerance = 1e-6;
 };
 
 /// Capillary water distribution and forces for a fixed set of bodies.

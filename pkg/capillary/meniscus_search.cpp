@@ -23,16 +23,16 @@ Real MeniscusSearch::contactParameter(int body, const CtPiece& piece, const Vec2
                      : walk.atEdgePoint(static_cast<std::size_t>(piece.index), point);
 }
 
-int MeniscusSearch::arcBlocker(const Vec2& centre, Real radius, Real start, Real sweep, int first,
-                               const Vec2& pointFirst, int second, const Vec2& pointSecond) const {
+bool MeniscusSearch::arcIsClear(const Vec2& centre, Real radius, Real start, Real sweep, int first,
+                                const Vec2& pointFirst, int second, const Vec2& pointSecond) const {
   const Real tol = 1e-12 * lengthScale_;
   const Aabb box{centre - Vec2(radius, radius), centre + Vec2(radius, radius)};
   const Vec2 middle = centre + radius * unitAt(start - 0.5 * sweep);
   for (int b : grid_.query(box)) {
     const ConvexPolygon& shape = bodies_[static_cast<std::size_t>(b)].shape;
-    if (b != first && shape.containsStrictly(pointFirst, tol)) return b;
-    if (b != second && shape.containsStrictly(pointSecond, tol)) return b;
-    if (shape.containsStrictly(middle, tol)) return b;
+    if (b != first && shape.containsStrictly(pointFirst, tol)) return false;
+    if (b != second && shape.containsStrictly(pointSecond, tol)) return false;
+    if (shape.containsStrictly(middle, tol)) return false;
     for (std::size_t e = 0; e < shape.size(); ++e) {
       const Vec2 a = shape.vertex(e), d = shape.vertex(e + 1) - a;
       for (Real t : segmentCircleParameters(a, a + d, centre, radius)) {
@@ -43,18 +43,18 @@ int MeniscusSearch::arcBlocker(const Vec2& centre, Real radius, Real start, Real
         for (Real probe : {u - kProbe, u + kProbe})
           if (probe > 0 && probe < sweep &&
               shape.containsStrictly(centre + radius * unitAt(start - probe), tol))
-            return b;
+            return false;
       }
     }
   }
-  return -1;
+  return true;
 }
 
-MeniscusSearch::Found MeniscusSearch::find(int first, int second, Real radius,
-                                           const std::vector<CtPiece>& firstClockwise,
-                                           const std::vector<CtPiece>& secondAnticlockwise,
-                                           const PairNeck& neck) const {
-  Found found;
+std::optional<Meniscus> MeniscusSearch::find(int first, int second, Real radius,
+                                             const std::vector<CtPiece>& firstClockwise,
+                                             const std::vector<CtPiece>& secondAnticlockwise,
+                                             const PairNeck& neck) const {
+  std::optional<Meniscus> best;
   Real bestDistance = std::numeric_limits<Real>::infinity();
   const Real lengthTol = 1e-10 * lengthScale_;
   const BoundaryWalk& fw = walks_[static_cast<std::size_t>(first)];
@@ -66,24 +66,20 @@ MeniscusSearch::Found MeniscusSearch::find(int first, int second, Real radius,
     // Concave menisci only: the arc from F to S turns clockwise about a centre on the air side
     // by less than a half turn; the rest are the convex solutions of the CT crossing.
     if (sweep <= 1e-9 || sweep > kPi * (1 + 1e-9)) continue;
-    const int blocker =
-        arcBlocker(c.centre, radius, start, sweep, first, c.pointFirst, second, c.pointSecond);
-    if (blocker >= 0) {
-      if (blocker != first && blocker != second) found.blockedByOther = true;
+    if (!arcIsClear(c.centre, radius, start, sweep, first, c.pointFirst, second, c.pointSecond))
       continue;
-    }
     const Real sF = contactParameter(first, firstClockwise[static_cast<std::size_t>(c.pieceFirst)],
                                      c.pointFirst);
     const Real sS = contactParameter(
         second, secondAnticlockwise[static_cast<std::size_t>(c.pieceSecond)], c.pointSecond);
     Meniscus m = makeMeniscus(first, sF, c.pointFirst, second, sS, c.pointSecond, c.centre, radius);
     const Real distance = distanceToNeck(m, fw, sw, neck);
-    if (!found.meniscus || distance < bestDistance) {
+    if (!best || distance < bestDistance) {
       bestDistance = distance;
-      found.meniscus = std::move(m);
+      best = std::move(m);
     }
   }
-  return found;
+  return best;
 }
 
 }  // namespace capnmm

@@ -18,21 +18,17 @@ class MeniscusSearch {
   MeniscusSearch(const std::vector<CapillaryBody>& bodies, const std::vector<BoundaryWalk>& walks,
                  const AabbGrid& bodyGrid, Real lengthScale);
 
-  /// What a search for one meniscus of a pair found.
-  struct Found {
-    std::optional<Meniscus> meniscus;
-    bool blockedByOther = false;  ///< a concave candidate was rejected for cutting a third body
-  };
-
   /// The meniscus whose contact on `first` uses the clockwise CT variant and whose contact on
   /// `second` uses the anticlockwise one, nearest the neck.
-  Found find(int first, int second, Real radius, const std::vector<CtPiece>& firstClockwise,
-             const std::vector<CtPiece>& secondAnticlockwise, const PairNeck& neck) const;
+  std::optional<Meniscus> find(int first, int second, Real radius,
+                               const std::vector<CtPiece>& firstClockwise,
+                               const std::vector<CtPiece>& secondAnticlockwise,
+                               const PairNeck& neck) const;
 
-  /// -1 if the arc (clockwise from `start` by `sweep`) enters no body and its ends lie inside no
-  /// body other than their own; else the body it cuts.
-  int arcBlocker(const Vec2& centre, Real radius, Real start, Real sweep, int first,
-                 const Vec2& pointFirst, int second, const Vec2& pointSecond) const;
+  /// True if the arc (clockwise from `start` by `sweep`) enters no body and its ends lie inside
+  /// no body other than their own.
+  bool arcIsClear(const Vec2& centre, Real radius, Real start, Real sweep, int first,
+                  const Vec2& pointFirst, int second, const Vec2& pointSecond) const;
 
  private:
   Real contactParameter(int body, const CtPiece& piece, const Vec2& point) const;

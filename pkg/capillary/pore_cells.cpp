@@ -61,7 +61,7 @@ bool segmentHitsBody(const Vec2& a, const Vec2& b, const ConvexPolygon& shape) {
 
 PoreCells::PoreCells(const std::vector<CapillaryBody>& bodies, const std::vector<PairNeck>& gaps,
                      const std::vector<std::pair<int, int>>& gapPairs, const IntPaths& voidPaths,
-                     const IntegerFrame& frame, const Aabb& extent, bool openBorder)
+                     const IntegerFrame& frame, const Aabb& extent)
     : frame_(frame) {
   std::vector<Aabb> bodyBoxes;
   for (const auto& b : bodies) bodyBoxes.push_back(b.shape.aabb());
@@ -110,8 +110,7 @@ PoreCells::PoreCells(const std::vector<CapillaryBody>& bodies, const std::vector
     for (const auto& p : r.outer) {
       const Vec2 q = frame.toReal(p);
       cell.box.lo = cell.box.lo.cwiseMin(q), cell.box.hi = cell.box.hi.cwiseMax(q);
-      if (openBorder && (p.X <= lo.X || p.Y <= lo.Y || p.X >= hi.X || p.Y >= hi.Y))
-        cell.open = true;
+      if ((p.X <= lo.X || p.Y <= lo.Y || p.X >= hi.X || p.Y >= hi.Y)) cell.open = true;
     }
     cell.area = frame.area(r.paths());
     std::tie(cell.deepPoint, cell.depth) = deepestPoint(r, frame, cell.box);

@@ -37,10 +37,10 @@ struct Throat {
 /// Cells and throats of a configuration.
 class PoreCells {
  public:
-  /// `voidPaths`: domain minus bodies; `openBorder`: mark cells touching the frame's border.
+  /// `voidPaths`: the margin `extent` minus the bodies; cells touching its border are open.
   PoreCells(const std::vector<CapillaryBody>& bodies, const std::vector<PairNeck>& gaps,
             const std::vector<std::pair<int, int>>& gapPairs, const IntPaths& voidPaths,
-            const IntegerFrame& frame, const Aabb& extent, bool openBorder);
+            const IntegerFrame& frame, const Aabb& extent);
 
   const std::vector<PoreCell>& cells() const { return cells_; }
   const std::vector<Throat>& throats() const { return throats_; }

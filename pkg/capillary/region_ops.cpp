@@ -132,8 +132,9 @@ bool diskFits(const IntRegion& region, double radius) {
   for (const IntPoint& p : region.outer)
     x0 = std::min(x0, p.X), y0 = std::min(y0, p.Y), x1 = std::max(x1, p.X), y1 = std::max(y1, p.Y);
   const double span = static_cast<double>(std::max<cInt>(std::max(x1 - x0, y1 - y0), 1));
-  const double toLocal = std::min(1.0, 1073741824.0 / span);
-  if (2 * radius * toLocal > span * toLocal + 2) return false;  // wider than the region
+  if (2 * radius > span) return false;  // wider than the region
+  // Resolve r to about 1e-5 (exact predicates get slow on fine, nearly collinear input).
+  const double toLocal = std::min({1.0, 1073741824.0 / span, 65536.0 / radius});
   IntPaths mapped;
   for (const Path& path : region.paths()) {
     Path m;
@@ -143,6 +144,7 @@ bool diskFits(const IntRegion& region, double radius) {
     mapped.push_back(std::move(m));
   }
   mapped = unite(mapped);
+  CleanPolygons(mapped, 2.0);
   std::vector<LocalSegment> segments;
   for (const Path& path : mapped)
     for (std::size_t i = 0; i < path.size(); ++i) {

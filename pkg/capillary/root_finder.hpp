@@ -19,9 +19,11 @@ struct RootResult {
 };
 
 /// Brent's method on [a, b] with f(a), f(b) of opposite signs (or one of them zero); stops when
-/// the bracket is narrower than xTol. Never leaves the bracket.
+/// |f| <= fTol or the bracket is narrower than xTol (where f jumps across the root). Never
+/// leaves the bracket.
 template <class F>
-RootResult brent(F&& f, Real a, Real fa, Real b, Real fb, Real xTol, int maxIterations = 200) {
+RootResult brent(F&& f, Real a, Real fa, Real b, Real fb, Real xTol, Real fTol,
+                 int maxIterations = 200) {
   RootResult out;
   out.bracketed = true;
   if (fa == 0) return {a, fa, 0, true};
@@ -35,7 +37,7 @@ RootResult brent(F&& f, Real a, Real fa, Real b, Real fb, Real xTol, int maxIter
     }
     const Real tol = 0.5 * xTol;
     const Real m = 0.5 * (c - b);
-    if (std::abs(m) <= tol || fb == 0) break;
+    if (std::abs(m) <= tol || std::abs(fb) <= fTol) break;
     if (std::abs(e) >= tol && std::abs(fa) > std::abs(fb)) {
       // Inverse quadratic (or secant) step, accepted only if it stays well inside the bracket.
       Real p, q;

@@ -71,26 +71,27 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
   for (const auto& b : boxes) all.lo = all.lo.cwiseMin(b.lo), all.hi = all.hi.cwiseMax(b.hi);
   lengthScale_ = (all.hi - all.lo).norm();
   const Real cell = suggestedCellSize(boxes, 1e-6 * lengthScale_);
+  typicalSize_ = cell;
   bodyGrid_ = std::make_unique<AabbGrid>(boxes, cell);
   search_ = std::make_unique<MeniscusSearch>(bodies_, walks_, *bodyGrid_, lengthScale_);
 
+  // Water may sit anywhere in a margin around the bodies (and the domain); the air that reaches
+  // the margin's border is the open outside. A domain only counts water and pore area: it is a
+  // window, not a wall.
+  Aabb reach = all;
   if (options_.domain) {
     domainShape_ = std::make_unique<ConvexPolygon>(*options_.domain, "domain");
-    extent_ = domainShape_->aabb();
-    extent_.lo = extent_.lo.cwiseMin(all.lo), extent_.hi = extent_.hi.cwiseMax(all.hi);
-    frame_ = std::make_unique<IntegerFrame>(extent_);
-    domain_ = {frame_->toPath(domainShape_->vertices())};
-  } else {
-    // Without a domain, water may sit anywhere in a margin around the bodies; the air that
-    // reaches the margin's border is the open outside.
-    extent_ = all.inflated(0.5 * lengthScale_);
-    frame_ = std::make_unique<IntegerFrame>(extent_);
-    domain_ = {frame_->toPath({extent_.lo, Vec2(extent_.hi.x(), extent_.lo.y()), extent_.hi,
-                               Vec2(extent_.lo.x(), extent_.hi.y())})};
+    reach.lo = reach.lo.cwiseMin(domainShape_->aabb().lo);
+    reach.hi = reach.hi.cwiseMax(domainShape_->aabb().hi);
   }
+  extent_ = reach.inflated(0.5 * lengthScale_);
+  frame_ = std::make_unique<IntegerFrame>(extent_);
+  if (domainShape_) domain_ = {frame_->toPath(domainShape_->vertices())};
+  const IntPaths margin = {frame_->toPath({extent_.lo, Vec2(extent_.hi.x(), extent_.lo.y()),
+                                           extent_.hi, Vec2(extent_.lo.x(), extent_.hi.y())})};
   IntPaths solids;
   for (const auto& b : bodies_) solids.push_back(frame_->toPath(b.shape.vertices()));
-  void_ = subtract(domain_, solids);
+  void_ = subtract(margin, solids);
 
   // Throats: neighbours (within half a typical body size) that do not overlap; touching ones
   // too, since a gap of round-off width would otherwise join two pores.
@@ -102,14 +103,13 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
     const PairNeck& n = neck(i, j);
     if (!n.overlapping) gaps.push_back(n), gapPairs.emplace_back(i, j);
   }
-  cells_ = std::make_unique<PoreCells>(bodies_, gaps, gapPairs, void_, *frame_, extent_,
-                                       !options_.domain);
+  cells_ = std::make_unique<PoreCells>(bodies_, gaps, gapPairs, void_, *frame_, extent_);
   cellFit_.assign(cells_->cells().size(), {0, std::numeric_limits<Real>::infinity()});
 
   if (options_.poreArea) {
     poreArea_ = options_.poreArea;
   } else if (options_.domain) {
-    poreArea_ = frame_->area(void_);
+    poreArea_ = frame_->area(intersect(void_, domain_));
   } else {
     // Box interior: the cells that do not reach the open outside.
     Real enclosed = 0;
@@ -158,18 +158,19 @@ std::vector<Bridge> WaterModel::findBridges(Real radius) const {
                                    ct(i, CtVariant::Anticlockwise), back);
     const BoundaryWalk& wi = walks_[static_cast<std::size_t>(i)];
     const BoundaryWalk& wj = walks_[static_cast<std::size_t>(j)];
-    if (!n.overlapping && n.gap > touching && one.meniscus && two.meniscus) {
-      if (auto b = fullBridge(*one.meniscus, *two.meniscus, wi, wj))
+    const bool gap = !n.overlapping && n.gap > touching;
+    if (gap && one && two)
+      if (auto b = fullBridge(*one, *two, wi, wj)) {
         bridges.push_back(std::move(*b));
-      continue;
-    }
-    // Halves closed at the neck: always where the bodies touch or overlap; across a gap only
-    // when the twin meniscus is blocked by a third body (whose own bridges close the pore).
-    const bool closedNeck = n.overlapping || n.gap <= touching;
-    if (one.meniscus && (closedNeck || two.blockedByOther))
-      if (auto b = halfBridge(*one.meniscus, wi, wj, n)) bridges.push_back(std::move(*b));
-    if (two.meniscus && (closedNeck || one.blockedByOther))
-      if (auto b = halfBridge(*two.meniscus, wj, wi, back)) bridges.push_back(std::move(*b));
+        continue;
+      }
+    // Halves closed at the neck: where the bodies touch or overlap; across a gap when the twin
+    // is missing (blocked, or still crossing it below the bridging radius), on condition that
+    // the pore across the neck fills (distribute() checks it).
+    if (one)
+      if (auto b = halfBridge(*one, wi, wj, n, gap)) bridges.push_back(std::move(*b));
+    if (two)
+      if (auto b = halfBridge(*two, wj, wi, back, gap)) bridges.push_back(std::move(*b));
   }
   return bridges;
 }
@@ -229,12 +230,16 @@ void WaterModel::clusterOverlaps(Distribution& d) const {
         if (g <= k) continue;
         const Bridge& b = bridges[static_cast<std::size_t>(g)];
         bool overlap = false;
+        auto& fusedA = d.fused[static_cast<std::size_t>(k)];
+        auto& fusedB = d.fused[static_cast<std::size_t>(g)];
         for (std::size_t m = 0; m < a.menisci.size(); ++m)
-          if (meniscusInside(a.menisci[m], b))
-            d.fused[static_cast<std::size_t>(k)][m] = 1, overlap = true;
+          if (meniscusInside(a.menisci[m], b)) fusedA[m] = 1, overlap = true;
         for (std::size_t m = 0; m < b.menisci.size(); ++m)
-          if (meniscusInside(b.menisci[m], a))
-            d.fused[static_cast<std::size_t>(g)][m] = 1, overlap = true;
+          if (meniscusInside(b.menisci[m], a)) fusedB[m] = 1, overlap = true;
+        // Two menisci that cross enter each other's water, however close to their ends.
+        for (std::size_t i = 0; i < a.menisci.size(); ++i)
+          for (std::size_t j = 0; j < b.menisci.size(); ++j)
+            if (menisciCross(a.menisci[i], b.menisci[j])) fusedA[i] = fusedB[j] = 1, overlap = true;
         for (const WetStretch& wa : a.wet)
           for (const WetStretch& wb : b.wet)
             if (!overlap && wa.body == wb.body)
@@ -244,6 +249,28 @@ void WaterModel::clusterOverlaps(Distribution& d) const {
     }
   }
   d.clusters = groups(parent);
+}
+
+namespace {
+// Angle per chord of the coarse bridge polygons used for air pockets [rad].
+constexpr Real kCoarseArcStep = 0.2;
+}  // namespace
+
+const Ring& WaterModel::fineRing(const Distribution& d, int bridge) const {
+  if (d.fineRings.empty()) d.fineRings.resize(d.bridges.size());
+  Ring& ring = d.fineRings[static_cast<std::size_t>(bridge)];
+  if (ring.empty())
+    ring = d.bridges[static_cast<std::size_t>(bridge)].polygon(options_.arcAngleStep);
+  return ring;
+}
+
+const Ring& WaterModel::coarseRing(const Distribution& d, int bridge) const {
+  if (d.coarseRings.empty()) d.coarseRings.resize(d.bridges.size());
+  Ring& ring = d.coarseRings[static_cast<std::size_t>(bridge)];
+  if (ring.empty())
+    ring = d.bridges[static_cast<std::size_t>(bridge)].polygon(
+        std::max(kCoarseArcStep, options_.arcAngleStep));
+  return ring;
 }
 
 bool WaterModel::insideDomain(const Ring& ring) const {
@@ -258,7 +285,7 @@ IntPaths WaterModel::clusterWater(const Distribution& d, const std::vector<int>&
   bool inside = true;
   for (int k : cluster) {
     const Bridge& b = d.bridges[static_cast<std::size_t>(k)];
-    rings.push_back(frame_->toPath(b.ring(options_.arcAngleStep)));
+    rings.push_back(frame_->toPath(fineRing(d, k)));
     inside = inside && insideDomain(b.chords);
   }
   IntPaths water = unite(rings);
@@ -305,7 +332,7 @@ bool WaterModel::diskClearOfBridges(const Vec2& o, Real radius, const Distributi
   const Aabb box{o - Vec2(radius, radius), o + Vec2(radius, radius)};
   for (int k : bridgeGrid.query(box)) {
     if (k == skip) continue;
-    const Ring& ring = d.bridges[static_cast<std::size_t>(k)].ring(options_.arcAngleStep);
+    const Ring& ring = coarseRing(d, k);
     if (insideRing(ring, o)) return false;
     for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
       const Vec2 e = ring[i] - ring[j];
@@ -316,29 +343,48 @@ bool WaterModel::diskClearOfBridges(const Vec2& o, Real radius, const Distributi
   return true;
 }
 
-void WaterModel::fillPores(Real radius, Distribution& d) const {
+ClipperLib::IntPoint WaterModel::airProbe(const Meniscus& m) const {
+  // The meniscus centre lies in the air unless theta > 90 deg puts it inside a body; then take
+  // a point just inside the arc's middle.
+  const std::vector<int> near = bodyGrid_->query({m.centre, m.centre});
+  const bool inSolid = std::any_of(near.begin(), near.end(), [&](int b) {
+    return bodies_[static_cast<std::size_t>(b)].shape.containsStrictly(m.centre, 0);
+  });
+  if (!inSolid) return frame_->toInt(m.centre);
+  return frame_->toInt(m.centre + (1 - 1e-6) * m.radius * unitAt(m.startAngle - 0.5 * m.sweep));
+}
+
+IntPaths WaterModel::pocketAir(const Distribution& d, const Pocket& pocket,
+                               const AabbGrid& bridgeGrid, bool fine, bool* dry) const {
   const auto& cells = cells_->cells();
-  if (cells.empty()) return;
-  std::vector<char> kept(cells.size(), 0);
-  for (std::size_t c = 0; c < cells.size(); ++c) kept[c] = cells[c].open;
-  std::vector<Aabb> bridgeBoxes;
-  for (const auto& b : d.bridges) bridgeBoxes.push_back(b.box);
-  const AabbGrid bridgeGrid(bridgeBoxes, suggestedCellSize(bridgeBoxes, 1e-9 * lengthScale_));
-  // The cell on the air side of each surviving meniscus.
-  std::vector<std::vector<int>> airCell(d.bridges.size());
-  for (std::size_t k = 0; k < d.bridges.size(); ++k)
-    for (std::size_t i = 0; i < d.bridges[k].menisci.size(); ++i) {
-      const Meniscus& m = d.bridges[k].menisci[i];
-      const int c =
-          d.fused[k][i]
-              ? -1
-              : cells_->cellAt(frame_->toInt(m.centre + (1 - 1e-6) * radius *
-                                                            unitAt(m.startAngle - 0.5 * m.sweep)));
-      airCell[k].push_back(c);
-      if (c >= 0 && !kept[static_cast<std::size_t>(c)] &&
-          airDiskIsClear(static_cast<int>(k), m, d, bridgeGrid, radius))
-        kept[static_cast<std::size_t>(c)] = 1;
-    }
+  IntPaths air;
+  Aabb box = cells[static_cast<std::size_t>(pocket.cells.front())].box;
+  for (int c : pocket.cells) {
+    const PoreCell& cell = cells[static_cast<std::size_t>(c)];
+    for (const auto& p : cell.region.paths()) air.push_back(p);
+    box.lo = box.lo.cwiseMin(cell.box.lo), box.hi = box.hi.cwiseMax(cell.box.hi);
+  }
+  for (int t : pocket.openThroats)
+    for (const auto& p : cells_->throats()[static_cast<std::size_t>(t)].slit) air.push_back(p);
+  IntPaths cut;
+  for (int k : bridgeGrid.query(box))
+    cut.push_back(frame_->toPath(fine ? fineRing(d, k) : coarseRing(d, k)));
+  if (dry) *dry = cut.empty();
+  // Throat cuts overshoot into the bodies: remove the solids again.
+  if (!pocket.openThroats.empty())
+    for (int b : bodyGrid_->query(box))
+      cut.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(b)].shape.vertices()));
+  return cut.empty() ? unite(air) : subtract(unite(air), cut);
+}
+
+bool WaterModel::anyDiskFits(const IntPaths& air, Real radius) const {
+  const double units = frame_->toUnits(radius) * (1 - 1e-6);
+  for (const IntRegion& r : regions(air))
+    if (diskFits(r, units)) return true;
+  return false;
+}
+
+std::vector<WaterModel::Pocket> WaterModel::pockets(const Distribution& d) const {
   // Cells joined by throats that no bridge closes hold one air pocket.
   std::vector<long long> bridged;
   for (const auto& b : d.bridges) {
@@ -347,78 +393,98 @@ void WaterModel::fillPores(Real radius, Distribution& d) const {
                       std::max(m.first, m.second));
   }
   std::sort(bridged.begin(), bridged.end());
-  std::vector<int> parent(cells.size());
+  const auto& throats = cells_->throats();
+  std::vector<int> parent(cells_->cells().size());
   std::iota(parent.begin(), parent.end(), 0);
-  std::vector<std::vector<int>> openThroats(cells.size());
-  for (int t = 0; t < static_cast<int>(cells_->throats().size()); ++t) {
-    const Throat& th = cells_->throats()[static_cast<std::size_t>(t)];
+  std::vector<int> open;
+  for (int t = 0; t < static_cast<int>(throats.size()); ++t) {
+    const Throat& th = throats[static_cast<std::size_t>(t)];
     const long long key = static_cast<long long>(std::min(th.first, th.second)) * bodies_.size() +
                           std::max(th.first, th.second);
     if (th.cellA < 0 || th.cellB < 0 || std::binary_search(bridged.begin(), bridged.end(), key))
       continue;
     join(parent, th.cellA, th.cellB);
-    openThroats[static_cast<std::size_t>(th.cellA)].push_back(t);
+    open.push_back(t);
   }
-  const double radiusUnits = frame_->toUnits(radius) * (1 - 1e-6);
+  std::vector<Pocket> out;
+  std::vector<int> slot(parent.size(), -1);
+  for (const auto& group : groups(parent)) {
+    for (int c : group) slot[static_cast<std::size_t>(c)] = static_cast<int>(out.size());
+    out.push_back({group, {}});
+  }
+  for (int t : open)
+    out[static_cast<std::size_t>(
+            slot[static_cast<std::size_t>(throats[static_cast<std::size_t>(t)].cellA)])]
+        .openThroats.push_back(t);
+  return out;
+}
 
-  for (const auto& pocket : groups(parent)) {
-    if (std::any_of(pocket.begin(), pocket.end(),
+void WaterModel::fillPores(Real radius, Distribution& d) const {
+  const auto& cells = cells_->cells();
+  d.filledCell.assign(cells.size(), 0);
+  if (cells.empty()) return;
+  std::vector<char> kept(cells.size(), 0);
+  for (std::size_t c = 0; c < cells.size(); ++c) kept[c] = cells[c].open;
+  std::vector<Aabb> bridgeBoxes;
+  for (const auto& b : d.bridges) bridgeBoxes.push_back(b.box);
+  const AabbGrid bridgeGrid(bridgeBoxes, suggestedCellSize(bridgeBoxes, 1e-9 * lengthScale_));
+  // The cell on the air side of each surviving meniscus; a clear air disk keeps it.
+  std::vector<std::vector<int>> airCell(d.bridges.size());
+  for (std::size_t k = 0; k < d.bridges.size(); ++k)
+    for (std::size_t i = 0; i < d.bridges[k].menisci.size(); ++i) {
+      const Meniscus& m = d.bridges[k].menisci[i];
+      const int c = d.fused[k][i] ? -1 : cells_->cellAt(airProbe(m));
+      airCell[k].push_back(c);
+      if (c >= 0 && !kept[static_cast<std::size_t>(c)] &&
+          airDiskIsClear(static_cast<int>(k), m, d, bridgeGrid, radius))
+        kept[static_cast<std::size_t>(c)] = 1;
+    }
+
+  for (const Pocket& pocket : pockets(d)) {
+    const auto& members = pocket.cells;
+    if (std::any_of(members.begin(), members.end(),
                     [&](int c) { return kept[static_cast<std::size_t>(c)]; }))
       continue;
     // Quick answer: a cell of the pocket whose deepest point holds an air disk clear of water.
-    const bool roomy = std::any_of(pocket.begin(), pocket.end(), [&](int c) {
-      const PoreCell& cell = cells[static_cast<std::size_t>(c)];
-      return cell.depth >= radius && diskClearOfBridges(cell.deepPoint, radius, d, bridgeGrid, -1);
-    });
-    if (roomy) continue;
-    IntPaths air;
-    Aabb box = cells[static_cast<std::size_t>(pocket.front())].box;
-    for (int c : pocket) {
-      const PoreCell& cell = cells[static_cast<std::size_t>(c)];
-      for (const auto& p : cell.region.paths()) air.push_back(p);
-      for (int t : openThroats[static_cast<std::size_t>(c)])
-        for (const auto& p : cells_->throats()[static_cast<std::size_t>(t)].slit) air.push_back(p);
-      box.lo = box.lo.cwiseMin(cell.box.lo), box.hi = box.hi.cwiseMax(cell.box.hi);
-    }
-    IntPaths wedges;
-    for (int k : bridgeGrid.query(box))
-      wedges.push_back(
-          frame_->toPath(d.bridges[static_cast<std::size_t>(k)].ring(options_.arcAngleStep)));
-    const bool dryCell = wedges.empty() && pocket.size() == 1;
-    auto& fit = cellFit_[static_cast<std::size_t>(pocket.front())];
-    if (dryCell && radius <= fit.first) continue;
-    // Throat cuts overshoot into the bodies: remove the solids again with the wedges.
-    bool throatsInside = false;
-    for (int c : pocket)
-      throatsInside = throatsInside || !openThroats[static_cast<std::size_t>(c)].empty();
-    if (throatsInside)
-      for (int b : bodyGrid_->query(box))
-        wedges.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(b)].shape.vertices()));
-    const IntPaths pocketAir = wedges.empty() ? unite(air) : subtract(unite(air), wedges);
-    bool fits = false;
-    if (dryCell && radius >= fit.second) {
+    if (std::any_of(members.begin(), members.end(), [&](int c) {
+          const PoreCell& cell = cells[static_cast<std::size_t>(c)];
+          return cell.depth >= radius &&
+                 diskClearOfBridges(cell.deepPoint, radius, d, bridgeGrid, -1);
+        }))
+      continue;
+    // The exact test on the pocket's air, bridges polygonised coarsely; a dry single cell
+    // depends on r alone, so its answers are cached.
+    bool dry = false;
+    const IntPaths coarse = pocketAir(d, pocket, bridgeGrid, false, &dry);
+    dry = dry && members.size() == 1;
+    auto& fit = cellFit_[static_cast<std::size_t>(members.front())];
+    bool fits;
+    if (dry && radius <= fit.first) {
+      fits = true;
+    } else if (dry && radius >= fit.second) {
       fits = false;
     } else {
-      for (const IntRegion& r : regions(pocketAir))
-        if (diskFits(r, radiusUnits)) fits = true;
-      if (dryCell)
-        (fits ? fit.first = std::max(fit.first, radius)
-              : fit.second = std::min(fit.second, radius));
+      fits = anyDiskFits(coarse, radius);
+      if (dry) (fits ? fit.first : fit.second) = radius;
     }
     if (fits) continue;
-    d.area += frame_->area(pocketAir);
-    for (IntRegion& r : regions(pocketAir)) d.filled.push_back(std::move(r));
+    // Filled: its water is the air left by the bridges as counted (fine polygons).
+    const IntPaths water = dry ? coarse : pocketAir(d, pocket, bridgeGrid, true, nullptr);
+    d.area += frame_->area(domainShape_ ? intersect(water, domain_) : water);
+    for (int c : members) d.filledCell[static_cast<std::size_t>(c)] = 1;
+    for (IntRegion& r : regions(water)) d.filled.push_back(std::move(r));
     // Menisci facing the filled pocket now lie inside water.
     for (std::size_t k = 0; k < d.bridges.size(); ++k)
       for (std::size_t i = 0; i < airCell[k].size(); ++i)
-        if (std::find(pocket.begin(), pocket.end(), airCell[k][i]) != pocket.end())
+        if (std::find(members.begin(), members.end(), airCell[k][i]) != members.end())
           d.fused[k][i] = 1;
   }
 }
 
-WaterModel::Distribution WaterModel::distribute(Real radius) const {
+WaterModel::Distribution WaterModel::distributeOnce(Real radius,
+                                                    std::vector<Bridge> bridges) const {
   Distribution d;
-  d.bridges = findBridges(radius);
+  d.bridges = std::move(bridges);
   clusterOverlaps(d);
   for (const auto& cluster : d.clusters) {
     const Real area = clusterArea(d, cluster);
@@ -433,6 +499,25 @@ WaterModel::Distribution WaterModel::distribute(Real radius) const {
   }
   fillPores(radius, d);
   return d;
+}
+
+WaterModel::Distribution WaterModel::distribute(Real radius) const {
+  std::vector<Bridge> bridges = findBridges(radius);
+  // A half closed across a gap holds only with water on both sides of its neck: drop those
+  // whose pore across stays air, and settle the pores again without them.
+  for (;;) {
+    Distribution d = distributeOnce(radius, std::move(bridges));
+    std::vector<char> stands(d.bridges.size(), 1);
+    for (std::size_t k = 0; k < d.bridges.size(); ++k)
+      if (d.bridges[k].acrossGap) {
+        const int c = cells_->cellAt(frame_->toInt(d.bridges[k].acrossNeck));
+        stands[k] = c >= 0 && d.filledCell[static_cast<std::size_t>(c)];
+      }
+    if (std::all_of(stands.begin(), stands.end(), [](char s) { return s; })) return d;
+    bridges.clear();
+    for (std::size_t k = 0; k < d.bridges.size(); ++k)
+      if (stands[k]) bridges.push_back(std::move(d.bridges[k]));
+  }
 }
 
 Real WaterModel::waterArea(Real radius) const { return distribute(radius).area; }
@@ -462,11 +547,12 @@ CapillaryResult WaterModel::evaluate(Real radius) const {
   for (const auto& cluster : d.clusters) {
     const Bridge& b = d.bridges[static_cast<std::size_t>(cluster.front())];
     if (cluster.size() == 1 && insideDomain(b.chords))
-      out.water.push_back({b.ring(options_.arcAngleStep), {}});
+      out.water.push_back({fineRing(d, cluster.front()), {}});
     else
       addRegions(clusterWater(d, cluster));
   }
-  for (const auto& pocket : d.filled) addRegions(pocket.paths());
+  for (const auto& pocket : d.filled)
+    addRegions(domainShape_ ? intersect(pocket.paths(), domain_) : pocket.paths());
   addForces(d, radius, out);
   return out;
 }

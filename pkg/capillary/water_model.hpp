@@ -36,6 +36,8 @@ class WaterModel {
 
   std::optional<Real> poreArea() const { return poreArea_; }
   Real lengthScale() const { return lengthScale_; }
+  /// Median body size (bounding-box diagonal) [m].
+  Real typicalSize() const { return typicalSize_; }
 
  private:
   struct Distribution {
@@ -45,13 +47,30 @@ class WaterModel {
     Real area = 0;
     Real openArea = 0;              ///< of it, outside the enclosed pore space
     std::vector<IntRegion> filled;  ///< filled air pockets
+    std::vector<char> filledCell;   ///< per pore cell: filled with water
+    /// Bridge polygons, built on first use: fine for areas and output, coarse for pockets.
+    mutable std::vector<Ring> fineRings, coarseRings;
   };
+  const Ring& fineRing(const Distribution& d, int bridge) const;
+  const Ring& coarseRing(const Distribution& d, int bridge) const;
   Distribution distribute(Real radius) const;
+  Distribution distributeOnce(Real radius, std::vector<Bridge> bridges) const;
   const PairNeck& neck(int i, int j) const;
   std::vector<Bridge> findBridges(Real radius) const;
   void clusterOverlaps(Distribution& d) const;
   Real clusterArea(const Distribution& d, const std::vector<int>& cluster) const;
   IntPaths clusterWater(const Distribution& d, const std::vector<int>& cluster) const;
+  /// Cells whose air is one pocket (joined by throats no bridge closes).
+  struct Pocket {
+    std::vector<int> cells;
+    std::vector<int> openThroats;
+  };
+  std::vector<Pocket> pockets(const Distribution& d) const;
+  IntPaths pocketAir(const Distribution& d, const Pocket& pocket, const AabbGrid& bridgeGrid,
+                     bool fine, bool* dry) const;
+  bool anyDiskFits(const IntPaths& air, Real radius) const;
+  /// A point on the air side of a meniscus, to find the pore cell it faces.
+  ClipperLib::IntPoint airProbe(const Meniscus& m) const;
   void fillPores(Real radius, Distribution& d) const;
   /// True if the air disk of radius r that touches both bodies of a surviving meniscus meets no
   /// body and no other bridge: then its pore still holds an air disk of radius r.
@@ -69,6 +88,7 @@ class WaterModel {
   std::unique_ptr<AabbGrid> bodyGrid_;
   std::unique_ptr<MeniscusSearch> search_;
   Real lengthScale_ = 0;
+  Real typicalSize_ = 0;
   Aabb extent_;
   std::unique_ptr<IntegerFrame> frame_;
   IntPaths domain_, void_;
