@@ -72,6 +72,13 @@ PoreCells::PoreCells(const std::vector<CapillaryBody>& bodies, const std::vector
   std::vector<std::size_t> order(gaps.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](auto a, auto b) { return gaps[a].gap < gaps[b].gap; });
+  std::vector<Aabb> throatBoxes;
+  for (const PairNeck& g : gaps) {
+    const NeckPoint& n = g.points.front();
+    throatBoxes.push_back({n.onFirst.cwiseMin(n.onSecond), n.onFirst.cwiseMax(n.onSecond)});
+  }
+  const AabbGrid throatGrid(throatBoxes, suggestedCellSize(bodyBoxes, 0));
+  std::vector<char> isAccepted(gaps.size(), 0);
   std::vector<std::pair<Vec2, Vec2>> accepted;
   IntPaths slits;
   const Real unit = 1 / frame.toUnits(1);
@@ -79,14 +86,19 @@ PoreCells::PoreCells(const std::vector<CapillaryBody>& bodies, const std::vector
     const NeckPoint& n = gaps[k].points.front();
     const Vec2 a = n.onFirst, b = n.onSecond;
     const auto [i, j] = gapPairs[k];
-    const Aabb box{a.cwiseMin(b), a.cwiseMax(b)};
+    const Aabb& box = throatBoxes[k];
     bool blocked = false;
     for (int c : bodyGrid.query(box))
       if (c != i && c != j && segmentHitsBody(a, b, bodies[static_cast<std::size_t>(c)].shape))
         blocked = true;
-    for (const auto& [p, q] : accepted)
-      if (!blocked && !intersectSegments(a, b, p, q, -1e-9).empty()) blocked = true;
+    for (int other : throatGrid.query(box)) {
+      if (blocked) break;
+      if (!isAccepted[static_cast<std::size_t>(other)]) continue;
+      const NeckPoint& m = gaps[static_cast<std::size_t>(other)].points.front();
+      blocked = !intersectSegments(a, b, m.onFirst, m.onSecond, -1e-9).empty();
+    }
     if (blocked) continue;
+    isAccepted[k] = 1;
     accepted.emplace_back(a, b);
     // Touching bodies give a throat of zero length: cut it along the line of centroids.
     const Vec2 along = (b - a).squaredNorm() > 0
