@@ -158,14 +158,8 @@ bool Bridge::contains(const Vec2& p) const {
   if (p.x() < box.lo.x() || p.x() > box.hi.x() || p.y() < box.lo.y() || p.y() > box.hi.y())
     return false;
   // Inside the chord polygon and outside every meniscus's air disk (the segment it cuts off).
-  bool in = false;
-  for (std::size_t i = 0, j = chords.size() - 1; i < chords.size(); j = i++) {
-    const Vec2 &a = chords[i], &c = chords[j];
-    if ((a.y() > p.y()) != (c.y() > p.y()) &&
-        p.x() < (c.x() - a.x()) * (p.y() - a.y()) / (c.y() - a.y()) + a.x())
-      in = !in;
-  }
-  return in && std::all_of(menisci.begin(), menisci.end(), [&](const Meniscus& m) {
+  return insideRing(chords, p) &&
+         std::all_of(menisci.begin(), menisci.end(), [&](const Meniscus& m) {
            return (p - m.centre).squaredNorm() >= m.radius * m.radius;
          });
 }

@@ -17,13 +17,8 @@ constexpr double kSlitUnits = 8;
 // Distance from p to the nearest edge of the rings.
 Real distanceToRings(const std::vector<Ring>& rings, const Vec2& p) {
   Real best = std::numeric_limits<Real>::infinity();
-  for (const Ring& ring : rings)
-    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-      const Vec2 e = ring[i] - ring[j];
-      const Real t = std::clamp((p - ring[j]).dot(e) / e.squaredNorm(), Real(0), Real(1));
-      best = std::min(best, (ring[j] + t * e - p).squaredNorm());
-    }
-  return std::sqrt(best);
+  for (const Ring& ring : rings) best = std::min(best, distanceToRing(ring, p));
+  return best;
 }
 
 // A point deep inside the region (coarse grid search, then local refinement) and its depth.

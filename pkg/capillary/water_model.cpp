@@ -11,18 +11,6 @@ namespace {
 
 bool wettable(const CapillaryBody& b) { return b.contactAngle < kPi; }
 
-// Crossing-number point-in-ring test.
-bool insideRing(const Ring& ring, const Vec2& p) {
-  bool in = false;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const Vec2 &a = ring[i], &b = ring[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
-      in = !in;
-  }
-  return in;
-}
-
 PairNeck swapped(const PairNeck& n) {
   PairNeck s = n;
   for (auto& p : s.points) std::swap(p.onFirst, p.onSecond), std::swap(p.sFirst, p.sSecond);
@@ -333,12 +321,7 @@ bool WaterModel::diskClearOfBridges(const Vec2& o, Real radius, const Distributi
   for (int k : bridgeGrid.query(box)) {
     if (k == skip) continue;
     const Ring& ring = coarseRing(d, k);
-    if (insideRing(ring, o)) return false;
-    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-      const Vec2 e = ring[i] - ring[j];
-      const Real t = std::clamp((o - ring[j]).dot(e) / e.squaredNorm(), Real(0), Real(1));
-      if ((ring[j] + t * e - o).squaredNorm() < reach * reach) return false;
-    }
+    if (insideRing(ring, o) || distanceToRing(ring, o) < reach) return false;
   }
   return true;
 }

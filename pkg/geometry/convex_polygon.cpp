@@ -14,6 +14,27 @@ Real signedArea(const std::vector<Vec2>& ring) {
   return 0.5 * a;
 }
 
+bool insideRing(const std::vector<Vec2>& ring, const Vec2& p) {
+  bool in = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const Vec2 &a = ring[i], &b = ring[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      in = !in;
+  }
+  return in;
+}
+
+Real distanceToRing(const std::vector<Vec2>& ring, const Vec2& p) {
+  Real best = std::numeric_limits<Real>::infinity();
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const Vec2 e = ring[i] - ring[j];
+    const Real t = std::clamp((p - ring[j]).dot(e) / e.squaredNorm(), Real(0), Real(1));
+    best = std::min(best, (ring[j] + t * e - p).squaredNorm());
+  }
+  return std::sqrt(best);
+}
+
 namespace {
 
 // Diagonal of the bounding box: the length scale for relative tolerances.

@@ -57,4 +57,10 @@ Real intersectionArea(const ConvexPolygon& a, const ConvexPolygon& b);
 /// Signed area of a closed polyline (positive when anticlockwise) [m^2].
 Real signedArea(const std::vector<Vec2>& ring);
 
+/// True if p lies inside the closed polyline (crossing-number rule).
+bool insideRing(const std::vector<Vec2>& ring, const Vec2& p);
+
+/// Distance from p to the nearest edge of the closed polyline [m].
+Real distanceToRing(const std::vector<Vec2>& ring, const Vec2& p);
+
 }  // namespace capnmm
