@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+// test_bridge_topology.cpp: where bridges start to exist and how a pore closed by a third body
+// fills, against geometry: the bridging radius of two disks across a gap, and force balance
+// of a filled three-grain bay.
+#include <gtest/gtest.h>
+
+#include "scenes.hpp"
+
+namespace capnmm {
+namespace {
+
+using scene::relErr;
+
+TEST(BridgeTopology, GapBridgeAppearsOnlyOnceItsMenisciStopCrossing) {
+  // Two disks R, gap d, theta = 0: the meniscus centres sit at height h with
+  // h^2 = (R + r)^2 - (R + d/2)^2; the two arcs clear the neck (a bridge exists) when h > r,
+  // i.e. r > d/2 + d^2 / (8R). Between d/2 and that radius the CTs cross but the menisci
+  // cross each other in the neck: no water.
+  const Real R = 1e-5, d = 0.1 * R;
+  const CapillarySolver solver(scene::polygonPair(R, 720, d, 0), CapillaryOptions{});
+  const Real onset = d / 2 + d * d / (8 * R);
+  EXPECT_EQ(solver.waterAreaAt(0.5 * (d / 2 + onset)), 0);
+  EXPECT_EQ(solver.waterAreaAt(0.998 * onset), 0);
+  EXPECT_GT(solver.waterAreaAt(1.01 * onset), 0);
+}
+
+std::vector<CapillaryBody> bay() {
+  // Grains 0-1 and 1-2 nearly touch; 0 and 2 leave a gap that opens the pore between the three.
+  return {scene::polygonBody(reference::regularPolygon(Vec2(-1.9, 0), 0.9, 10), 0, "grain 0"),
+          scene::polygonBody(reference::regularPolygon(Vec2(0, 0), 1.0, 12), 0, "grain 1"),
+          scene::polygonBody(reference::regularPolygon(Vec2(0, 2.1), 1.1, 8), 0, "grain 2")};
+}
+
+TEST(BridgeTopology, BayClosedByASpanningMeniscusFillsAndBalances) {
+  // From r = 0.54 the 0-2 meniscus spans the mouth of the bay (its twin would cross it), the
+  // pocket behind it holds no air disk of radius r and fills. The water is then bounded by
+  // surviving menisci only, so the forces on the three grains sum to zero.
+  const CapillarySolver solver(bay(), CapillaryOptions{});
+  for (Real r : {0.55, 0.6}) {
+    const CapillaryResult res = solver.solveRadius(r);
+    Vec2 sum(0, 0);
+    Real largest = 0;
+    for (const auto& b : res.bodies) sum += b.force, largest = std::max(largest, b.force.norm());
+    EXPECT_LT(sum.norm(), 1e-9 * largest) << "r = " << r;
+    // A point deep in the bay is water.
+    const Vec2 inBay(-0.75, 0.9);
+    const bool wet = std::any_of(res.water.begin(), res.water.end(), [&](const WaterPolygon& w) {
+      return insideRing(w.outer, inBay) &&
+             std::none_of(w.holes.begin(), w.holes.end(),
+                          [&](const Ring& h) { return insideRing(h, inBay); });
+    });
+    EXPECT_TRUE(wet) << "r = " << r;
+  }
+}
+
+}  // namespace
+}  // namespace capnmm
