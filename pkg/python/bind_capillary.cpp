@@ -3,10 +3,14 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "bindings.hpp"
 #include "capillary/capillary_solver.hpp"
+#include "capillary/centre_trajectory.hpp"
+#include "core/errors.hpp"
 #include "io/json_io.hpp"
 
 namespace capnmm::python {
@@ -32,6 +36,93 @@ py::array_t<double> perBodyVec(const CapillaryResult& r, Get get) {
 
 py::object optionalToPy(const std::optional<Real>& x) {
   return x ? py::object(py::float_(*x)) : py::object(py::none());
+}
+
+// Inputs of the CT helpers, checked like the solver's (InputError -> ValueError).
+void checkCtInputs(Real radius, Real theta, Real arcStep) {
+  if (!(std::isfinite(radius) && radius > 0))
+    throw inputError("radius: must be a finite positive number (got ", radius, ")");
+  if (!(theta >= 0 && theta <= kPi))
+    throw inputError("theta: must be in [0, pi] rad (got ", theta, ")");
+  if (!(arcStep > 0 && arcStep <= 0.5))
+    throw inputError("arcStep: must be in (0, 0.5] rad (got ", arcStep, ")");
+}
+
+CtVariant ctVariant(bool clockwise) {
+  return clockwise ? CtVariant::Clockwise : CtVariant::Anticlockwise;
+}
+
+// One CT piece as a dict; arcs sampled (ends included) at most `arcStep` apart in angle.
+py::dict ctPieceToDict(const CtPiece& p, Real arcStep) {
+  py::dict d;
+  d["arc"] = p.isArc;
+  d["index"] = p.index;
+  std::vector<Vec2> points;
+  if (p.isArc) {
+    const int n = std::max(1, static_cast<int>(std::ceil(p.arc.sweep / arcStep)));
+    for (int k = 0; k <= n; ++k) points.push_back(p.arc.pointAt(p.arc.start + p.arc.sweep * k / n));
+    d["centre"] = vecToArray(p.arc.centre);
+    d["start"] = p.arc.start;
+    d["sweep"] = p.arc.sweep;
+  } else {
+    points = {p.a, p.b};
+    d["shift"] = vecToArray(p.shift);
+  }
+  d["points"] = pointsToArray(points);
+  return d;
+}
+
+void bindCentreTrajectory(py::module_& m) {
+  m.def(
+      "centreTrajectory",
+      [](const py::object& vertices, Real radius, Real theta, bool clockwise, Real arcStep) {
+        checkCtInputs(radius, theta, arcStep);
+        const ConvexPolygon shape(pointsFromArray(vertices, "vertices"), "vertices");
+        py::list out;
+        for (const CtPiece& p : centreTrajectory(shape, radius, theta, ctVariant(clockwise)))
+          out.append(ctPieceToDict(p, arcStep));
+        return out;
+      },
+      py::arg("vertices"), py::arg("radius"), py::arg("theta"), py::arg("clockwise"),
+      py::arg("arcStep") = 0.02,
+      "Centre trajectory (capnmm::centreTrajectory) of a convex polygon for meniscus radius r "
+      "[m] and contact angle theta [rad]; clockwise=True is the s = -1 variant. Returns the "
+      "pieces in order (edge 0, vertex 1, edge 1, ...) as dicts: 'arc' (bool), 'index' (edge i: "
+      "vertex i -> i+1; arc: vertex index, of the anticlockwise vertex order), 'points' ((N, 2): "
+      "segment ends, or arc samples with ends); segments add 'shift' (centre - contact point), "
+      "arcs 'centre', 'start', 'sweep' (anticlockwise) [rad].");
+  m.def(
+      "centreTrajectoryCrossings",
+      [](const py::object& verticesFirst, Real thetaFirst, const py::object& verticesSecond,
+         Real thetaSecond, Real radius) {
+        checkCtInputs(radius, thetaFirst, 0.5);
+        checkCtInputs(radius, thetaSecond, 0.5);
+        const ConvexPolygon first(pointsFromArray(verticesFirst, "verticesFirst"), "verticesFirst");
+        const ConvexPolygon second(pointsFromArray(verticesSecond, "verticesSecond"),
+                                   "verticesSecond");
+        const auto cw = centreTrajectory(first, radius, thetaFirst, CtVariant::Clockwise);
+        const auto ccw = centreTrajectory(second, radius, thetaSecond, CtVariant::Anticlockwise);
+        // The same length tolerance as MeniscusSearch::find (1e-10 of the pair's extent).
+        Aabb box = first.aabb();
+        box.lo = box.lo.cwiseMin(second.aabb().lo), box.hi = box.hi.cwiseMax(second.aabb().hi);
+        py::list out;
+        for (const CtCrossing& c : crossings(cw, ccw, 1e-10 * (box.hi - box.lo).norm())) {
+          py::dict d;
+          d["centre"] = vecToArray(c.centre);
+          d["pointFirst"] = vecToArray(c.pointFirst);
+          d["pointSecond"] = vecToArray(c.pointSecond);
+          d["pieceFirst"] = c.pieceFirst;
+          d["pieceSecond"] = c.pieceSecond;
+          out.append(d);
+        }
+        return out;
+      },
+      py::arg("verticesFirst"), py::arg("thetaFirst"), py::arg("verticesSecond"),
+      py::arg("thetaSecond"), py::arg("radius"),
+      "Crossings (capnmm::crossings) of the clockwise CT of the first polygon with the "
+      "anticlockwise CT of the second: candidate meniscus centres, before the concavity and "
+      "blocking tests. Dicts with 'centre', 'pointFirst', 'pointSecond' ((2,) arrays [m]) and "
+      "'pieceFirst', 'pieceSecond' (indices into centreTrajectory's list).");
 }
 
 void bindResults(py::module_& m) {
@@ -185,6 +276,7 @@ void bindCapillary(py::module_& m) {
       .def_readwrite("rootTolerance", &CapillaryOptions::rootTolerance);
 
   bindResults(m);
+  bindCentreTrajectory(m);
 
   using Solver = CapillarySolver;
   py::class_<Solver>(m, "CapillarySolver", "Capillary water distribution for fixed bodies.")
