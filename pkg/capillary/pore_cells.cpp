@@ -138,6 +138,10 @@ PoreCells::PoreCells(const std::vector<CapillaryBody>& bodies, const std::vector
   }
 }
 
+std::vector<int> PoreCells::cellsNear(const Aabb& box) const {
+  return cells_.empty() ? std::vector<int>{} : grid_->query(box);
+}
+
 int PoreCells::cellAt(const ClipperLib::IntPoint& p) const {
   if (cells_.empty()) return -1;
   const Vec2 q = frame_.toReal(p);

@@ -46,6 +46,8 @@ class PoreCells {
   const std::vector<Throat>& throats() const { return throats_; }
   /// Cell containing p, or -1.
   int cellAt(const ClipperLib::IntPoint& p) const;
+  /// Cells whose boxes overlap `box`.
+  std::vector<int> cellsNear(const Aabb& box) const;
 
  private:
   std::vector<PoreCell> cells_;

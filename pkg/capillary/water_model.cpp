@@ -472,16 +472,30 @@ WaterModel::Distribution WaterModel::distributeOnce(Real radius,
   for (const auto& cluster : d.clusters) {
     const Real area = clusterArea(d, cluster);
     d.area += area;
-    if (poreIsEnclosure_) {
-      // A point of the water just past the first meniscus tells the cell it lies in.
-      const Meniscus& m = d.bridges[static_cast<std::size_t>(cluster.front())].menisci.front();
-      const Vec2 inWater = m.centre + (1 + 1e-6) * radius * unitAt(m.startAngle - 0.5 * m.sweep);
-      const int c = cells_->cellAt(frame_->toInt(inWater));
-      if (c < 0 || cells_->cells()[static_cast<std::size_t>(c)].open) d.openArea += area;
-    }
+    if (poreIsEnclosure_) d.openArea += area - enclosedPart(d, cluster, area);
   }
   fillPores(radius, d);
   return d;
+}
+
+Real WaterModel::enclosedPart(const Distribution& d, const std::vector<int>& cluster,
+                              Real area) const {
+  Aabb box = d.bridges[static_cast<std::size_t>(cluster.front())].box;
+  for (int k : cluster) {
+    const Aabb& b = d.bridges[static_cast<std::size_t>(k)].box;
+    box.lo = box.lo.cwiseMin(b.lo), box.hi = box.hi.cwiseMax(b.hi);
+  }
+  const std::vector<int> near = cells_->cellsNear(box);
+  const auto& cells = cells_->cells();
+  const bool touchesOpen = std::any_of(
+      near.begin(), near.end(), [&](int c) { return cells[static_cast<std::size_t>(c)].open; });
+  if (!touchesOpen) return area;
+  // The cluster reaches the open outside: keep the part inside the enclosed cells.
+  IntPaths enclosed;
+  for (int c : near)
+    if (!cells[static_cast<std::size_t>(c)].open)
+      for (const auto& p : cells[static_cast<std::size_t>(c)].region.paths()) enclosed.push_back(p);
+  return enclosed.empty() ? 0 : frame_->area(intersect(clusterWater(d, cluster), enclosed));
 }
 
 WaterModel::Distribution WaterModel::distribute(Real radius) const {
@@ -520,8 +534,11 @@ CapillaryResult WaterModel::evaluate(Real radius) const {
       out.menisci.push_back({m.centre, m.pointFirst, m.pointSecond, m.first, m.second, m.sweep});
     }
   out.nMenisci = static_cast<int>(out.menisci.size());
+  // Clipper leaves slivers of round-off size where regions touch; they are not water.
+  const Real sliver = 1e-12 * typicalSize_ * typicalSize_;
   auto addRegions = [&](const IntPaths& paths) {
     for (const IntRegion& r : regions(paths)) {
+      if (frame_->area(r.paths()) < sliver) continue;
       WaterPolygon w{frame_->toRing(r.outer), {}};
       for (const auto& hole : r.holes) w.holes.push_back(frame_->toRing(hole));
       out.water.push_back(std::move(w));

@@ -55,6 +55,8 @@ class WaterModel {
   const Ring& coarseRing(const Distribution& d, int bridge) const;
   Distribution distribute(Real radius) const;
   Distribution distributeOnce(Real radius, std::vector<Bridge> bridges) const;
+  /// Of a cluster's water, the part inside the cells that bodies enclose [m^2].
+  Real enclosedPart(const Distribution& d, const std::vector<int>& cluster, Real area) const;
   const PairNeck& neck(int i, int j) const;
   std::vector<Bridge> findBridges(Real radius) const;
   void clusterOverlaps(Distribution& d) const;
