@@ -32,7 +32,7 @@ std::vector<CapillaryBody> bay() {
 }
 
 TEST(BridgeTopology, BayClosedByASpanningMeniscusFillsAndBalances) {
-  // From r = 0.54 the 0-2 meniscus spans the mouth of the bay (its twin would cross it), the
+  // From r = 0.527 the 0-2 meniscus spans the mouth of the bay (its twin would cross it), the
   // pocket behind it holds no air disk of radius r and fills. The water is then bounded by
   // surviving menisci only, so the forces on the three grains sum to zero.
   const CapillarySolver solver(bay(), CapillaryOptions{});
@@ -50,6 +50,29 @@ TEST(BridgeTopology, BayClosedByASpanningMeniscusFillsAndBalances) {
                           [&](const Ring& h) { return insideRing(h, inBay); });
     });
     EXPECT_TRUE(wet) << "r = " << r;
+  }
+}
+
+TEST(BridgeTopology, SaturationOfAnOpenClusterCountsOnlyTheEnclosedPore) {
+  // No domain: the pore space is the bay the grains and their 0-2 throat enclose. Once it is
+  // full, water outside the mouth must not push Sr above 1.
+  const CapillarySolver solver(bay(), CapillaryOptions{});
+  for (Real r : {0.6, 0.8, 1.2}) {
+    const CapillaryResult res = solver.solveRadius(r);
+    ASSERT_TRUE(res.saturation.has_value());
+    EXPECT_NEAR(*res.saturation, 1.0, 1e-9) << "r = " << r;
+    EXPECT_GT(res.waterArea, *res.poreArea) << "r = " << r;  // the rest sits outside the mouth
+  }
+}
+
+TEST(BridgeTopology, OutputHoldsNoRoundOffSlivers) {
+  // Four touching 36-gons past pore filling: every listed water polygon has a real area.
+  const Real R = 1e-5;
+  const CapillarySolver solver(scene::squareCluster(R, 36, 0), CapillaryOptions{});
+  for (Real rr : {0.5, 0.818}) {
+    const CapillaryResult res = solver.solveRadius(rr * R);
+    for (const WaterPolygon& w : res.water)
+      EXPECT_GT(std::abs(signedArea(w.outer)), 1e-6 * R * R) << "r/R = " << rr;
   }
 }
 
