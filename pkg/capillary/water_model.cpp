@@ -104,7 +104,18 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
     for (const auto& c : cells_->cells())
       if (!c.open) enclosed += c.area;
     if (enclosed > 0) poreArea_ = enclosed, poreIsEnclosure_ = true;
+    for (const Throat& t : cells_->throats())
+      if (t.cellA >= 0 && t.cellB >= 0 &&
+          cells_->cells()[static_cast<std::size_t>(t.cellA)].open !=
+              cells_->cells()[static_cast<std::size_t>(t.cellB)].open)
+        openingThroats_.push_back(pairKey(t.first, t.second));
+    std::sort(openingThroats_.begin(), openingThroats_.end());
   }
+}
+
+long long WaterModel::pairKey(int i, int j) const {
+  return static_cast<long long>(std::min(i, j)) * static_cast<long long>(bodies_.size()) +
+         std::max(i, j);
 }
 
 const PairNeck& WaterModel::neck(int i, int j) const {
@@ -372,8 +383,7 @@ std::vector<WaterModel::Pocket> WaterModel::pockets(const Distribution& d) const
   std::vector<long long> bridged;
   for (const auto& b : d.bridges) {
     const Meniscus& m = b.menisci.front();
-    bridged.push_back(static_cast<long long>(std::min(m.first, m.second)) * bodies_.size() +
-                      std::max(m.first, m.second));
+    bridged.push_back(pairKey(m.first, m.second));
   }
   std::sort(bridged.begin(), bridged.end());
   const auto& throats = cells_->throats();
@@ -382,8 +392,7 @@ std::vector<WaterModel::Pocket> WaterModel::pockets(const Distribution& d) const
   std::vector<int> open;
   for (int t = 0; t < static_cast<int>(throats.size()); ++t) {
     const Throat& th = throats[static_cast<std::size_t>(t)];
-    const long long key = static_cast<long long>(std::min(th.first, th.second)) * bodies_.size() +
-                          std::max(th.first, th.second);
+    const long long key = pairKey(th.first, th.second);
     if (th.cellA < 0 || th.cellB < 0 || std::binary_search(bridged.begin(), bridged.end(), key))
       continue;
     join(parent, th.cellA, th.cellB);
@@ -472,27 +481,36 @@ WaterModel::Distribution WaterModel::distributeOnce(Real radius,
   for (const auto& cluster : d.clusters) {
     const Real area = clusterArea(d, cluster);
     d.area += area;
-    if (poreIsEnclosure_) d.openArea += area - enclosedPart(d, cluster, area);
+    if (poreIsEnclosure_) d.openArea += area - enclosedPart(d, cluster, area, radius);
   }
   fillPores(radius, d);
   return d;
 }
 
-Real WaterModel::enclosedPart(const Distribution& d, const std::vector<int>& cluster,
-                              Real area) const {
+Real WaterModel::enclosedPart(const Distribution& d, const std::vector<int>& cluster, Real area,
+                              Real radius) const {
+  const auto& cells = cells_->cells();
+  const bool straddles = std::any_of(cluster.begin(), cluster.end(), [&](int k) {
+    const Meniscus& m = d.bridges[static_cast<std::size_t>(k)].menisci.front();
+    return std::binary_search(openingThroats_.begin(), openingThroats_.end(),
+                              pairKey(m.first, m.second));
+  });
+  if (!straddles) {
+    // All in one kind of cell: a point of the water just past the first meniscus tells which.
+    const Meniscus& m = d.bridges[static_cast<std::size_t>(cluster.front())].menisci.front();
+    const Vec2 inWater = m.centre + (1 + 1e-6) * radius * unitAt(m.startAngle - 0.5 * m.sweep);
+    const int c = cells_->cellAt(frame_->toInt(inWater));
+    return c >= 0 && !cells[static_cast<std::size_t>(c)].open ? area : 0;
+  }
+  // The cluster crosses a throat between the open outside and an enclosed cell: keep the part
+  // inside the enclosed cells.
   Aabb box = d.bridges[static_cast<std::size_t>(cluster.front())].box;
   for (int k : cluster) {
     const Aabb& b = d.bridges[static_cast<std::size_t>(k)].box;
     box.lo = box.lo.cwiseMin(b.lo), box.hi = box.hi.cwiseMax(b.hi);
   }
-  const std::vector<int> near = cells_->cellsNear(box);
-  const auto& cells = cells_->cells();
-  const bool touchesOpen = std::any_of(
-      near.begin(), near.end(), [&](int c) { return cells[static_cast<std::size_t>(c)].open; });
-  if (!touchesOpen) return area;
-  // The cluster reaches the open outside: keep the part inside the enclosed cells.
   IntPaths enclosed;
-  for (int c : near)
+  for (int c : cells_->cellsNear(box))
     if (!cells[static_cast<std::size_t>(c)].open)
       for (const auto& p : cells[static_cast<std::size_t>(c)].region.paths()) enclosed.push_back(p);
   return enclosed.empty() ? 0 : frame_->area(intersect(clusterWater(d, cluster), enclosed));

@@ -56,7 +56,10 @@ class WaterModel {
   Distribution distribute(Real radius) const;
   Distribution distributeOnce(Real radius, std::vector<Bridge> bridges) const;
   /// Of a cluster's water, the part inside the cells that bodies enclose [m^2].
-  Real enclosedPart(const Distribution& d, const std::vector<int>& cluster, Real area) const;
+  Real enclosedPart(const Distribution& d, const std::vector<int>& cluster, Real area,
+                    Real radius) const;
+  /// Key of an unordered body pair.
+  long long pairKey(int i, int j) const;
   const PairNeck& neck(int i, int j) const;
   std::vector<Bridge> findBridges(Real radius) const;
   void clusterOverlaps(Distribution& d) const;
@@ -98,6 +101,7 @@ class WaterModel {
   std::unique_ptr<PoreCells> cells_;
   std::optional<Real> poreArea_;
   bool poreIsEnclosure_ = false;  ///< pore space = cells enclosed by bodies (no domain given)
+  std::vector<long long> openingThroats_;  ///< pairs whose throat joins open and enclosed cells
   mutable std::unordered_map<long long, PairNeck> necks_;
   /// Per cell: largest r known to fit an air disk, smallest known not to (dry cells) [m].
   mutable std::vector<std::pair<Real, Real>> cellFit_;

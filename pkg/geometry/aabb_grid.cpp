@@ -41,12 +41,16 @@ void AabbGrid::forCells(const Aabb& box, Visit visit) const {
 std::vector<int> AabbGrid::query(const Aabb& box) const {
   std::vector<int> out;
   if (boxes_.empty()) return out;
-  forCells(box, [&](long c) {
-    for (int i : cells_[static_cast<std::size_t>(c)])
-      if (boxes_[static_cast<std::size_t>(i)].overlaps(box)) out.push_back(i);
-  });
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
+  const long x0 = cellX(box.lo.x()), x1 = cellX(box.hi.x());
+  const long y0 = cellY(box.lo.y()), y1 = cellY(box.hi.y());
+  for (long y = y0; y <= y1; ++y)
+    for (long x = x0; x <= x1; ++x)
+      for (int i : cells_[static_cast<std::size_t>(y * nx_ + x)]) {
+        const Aabb& b = boxes_[static_cast<std::size_t>(i)];
+        // A box stored in several cells is reported from the first cell it shares with the query.
+        if (x != std::max(x0, cellX(b.lo.x())) || y != std::max(y0, cellY(b.lo.y()))) continue;
+        if (b.overlaps(box)) out.push_back(i);
+      }
   return out;
 }
 

@@ -15,7 +15,7 @@ class AabbGrid {
   /// `cell` is the cell side [m]; boxes spanning many cells are stored in each of them.
   AabbGrid(const std::vector<Aabb>& boxes, Real cell);
 
-  /// Indices of stored boxes overlapping `box` (each once, in increasing order).
+  /// Indices of stored boxes overlapping `box` (each once, in a deterministic order).
   std::vector<int> query(const Aabb& box) const;
   /// All pairs (i < j) of stored boxes that overlap, each once.
   std::vector<std::pair<int, int>> overlappingPairs() const;
