@@ -62,6 +62,7 @@ target_link_libraries(capnmm_core INTERFACE Eigen3::Eigen)
 target_compile_features(capnmm_core INTERFACE cxx_std_17)
 
 capnmm_add_library(capnmm_geometry geometry capnmm_core)
+capnmm_add_library(capnmm_cover cover capnmm_geometry)
 capnmm_add_library(capnmm_capillary capillary capnmm_geometry capnmm_polyclipping)
 capnmm_add_library(capnmm_io io capnmm_capillary nlohmann_json::nlohmann_json)
 

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/errors.hpp"
+#include "geometry/polygon_clip.hpp"
 
 namespace capnmm {
 
@@ -152,21 +153,8 @@ Real ConvexPolygon::signedDistance(const Vec2& p) const {
 
 Real intersectionArea(const ConvexPolygon& a, const ConvexPolygon& b) {
   if (!a.aabb().overlaps(b.aabb())) return 0;
-  std::vector<Vec2> out = a.vertices();
-  for (std::size_t i = 0; i < b.size() && !out.empty(); ++i) {
-    const Vec2& p = b.vertex(i);
-    const Vec2& n = b.normal(i);
-    std::vector<Vec2> next;
-    for (std::size_t k = 0; k < out.size(); ++k) {
-      const Vec2& s = out[k];
-      const Vec2& e = out[(k + 1) % out.size()];
-      const Real ds = n.dot(s - p), de = n.dot(e - p);
-      if (ds <= 0) next.push_back(s);
-      if ((ds < 0) != (de < 0) && ds != de) next.push_back(s + (e - s) * (ds / (ds - de)));
-    }
-    out.swap(next);
-  }
-  return out.size() >= 3 ? std::abs(signedArea(out)) : 0;
+  const std::vector<Vec2> common = clipConvexRing(a.vertices(), b, 0);
+  return common.size() >= 3 ? std::abs(signedArea(common)) : 0;
 }
 
 }  // namespace capnmm
