@@ -20,9 +20,9 @@ struct CapillaryOptions {
   std::optional<Ring> domain;     ///< if given, water and pore area are counted inside it
   Real maxOverlap = 0.05;         ///< allowed overlap area / smaller body area [-]
   Real arcAngleStep = 0.02;       ///< largest angle per chord when arcs become polygons [rad]
-  /// Volume control: relative tolerance on r where area(r) jumps across the target (a pore
-  /// filling); elsewhere the solve stops when the area matches to 1e-7 [-].
-  Real rootTolerance = 1e-6;
+  /// Volume control: tolerance on ln r where area(r) jumps across the target (a pore filling);
+  /// elsewhere the solve stops when the area matches to 1e-7 [-].
+  Real rootTolerance = 1e-7;
 };
 
 /// Capillary water distribution and forces for a fixed set of bodies.
