@@ -83,7 +83,6 @@ Real IntegerFrame::area(const IntPaths& paths) const {
 }
 
 IntPaths unite(const IntPaths& a) { return run(ctUnion, a, nullptr); }
-IntPaths unite(const IntPaths& a, const IntPaths& b) { return run(ctUnion, a, &b); }
 IntPaths subtract(const IntPaths& a, const IntPaths& b) { return run(ctDifference, a, &b); }
 IntPaths intersect(const IntPaths& a, const IntPaths& b) { return run(ctIntersection, a, &b); }
 

@@ -32,8 +32,6 @@ class IntegerFrame {
 
 /// Union of regions (non-zero fill).
 IntPaths unite(const IntPaths& a);
-/// a ∪ b.
-IntPaths unite(const IntPaths& a, const IntPaths& b);
 /// a \ b.
 IntPaths subtract(const IntPaths& a, const IntPaths& b);
 /// a ∩ b.
