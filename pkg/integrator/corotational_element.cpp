@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+#include "integrator/corotational_element.hpp"
+
+namespace capnmm {
+
+Mat2 deformationGradient(const ManifoldElement& e, const ElementVector& ue) {
+  Mat2 F = Mat2::Identity();
+  for (int k = 0; k < 3; ++k) F += ue.segment<2>(2 * k) * e.weights().gradient(k).transpose();
+  return F;
+}
+
+CorotationalResponse corotationalResponse(const ManifoldElement& e, const ElasticMaterial& material,
+                                          const ElementVector& ue) {
+  CorotationalResponse r;
+  r.F = deformationGradient(e, ue);
+  const PolarDecomposition pd = polarDecompose(r.F);
+  r.rotation = pd.angle;
+  // U - I = R^T (I + H) - I = (R^T - I) + R^T H, H = F - I: no absolute positions involved.
+  const Mat2 H = r.F - Mat2::Identity();
+  Mat2 strain = (pd.R.transpose() - Mat2::Identity()) + pd.R.transpose() * H;
+  strain = 0.5 * (strain + strain.transpose());
+  r.strain = Voigt(strain(0, 0), strain(1, 1), 2 * strain(0, 1));
+  r.stress = material.elasticity() * r.strain;
+  Mat2 sigma;
+  sigma << r.stress[0], r.stress[2], r.stress[2], r.stress[1];
+  const Mat2 P = pd.R * sigma;  // first Piola-Kirchhoff stress of this model [Pa]
+  for (int k = 0; k < 3; ++k) r.force.segment<2>(2 * k) = e.area() * P * e.weights().gradient(k);
+  r.energy = 0.5 * e.area() * r.stress.dot(r.strain);
+  return r;
+}
+
+Voigt stressInGlobalFrame(const CorotationalResponse& r) {
+  const PolarDecomposition pd = polarDecompose(r.F);
+  Mat2 sigma;
+  sigma << r.stress[0], r.stress[2], r.stress[2], r.stress[1];
+  const Mat2 s = pd.R * sigma * pd.R.transpose();
+  return Voigt(s(0, 0), s(1, 1), s(0, 1));
+}
+
+}  // namespace capnmm

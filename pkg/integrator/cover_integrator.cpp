@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+#include "integrator/cover_integrator.hpp"
+
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "integrator/corotational_forces.hpp"
+
+namespace capnmm {
+
+CoverIntegrator::CoverIntegrator(const PhysicalCover& cover, const ElasticMaterial& material,
+                                 Real timeStep, DampingParameters damping)
+    : cover_(cover), material_(material), dt_(timeStep), damping_(damping) {
+  if (!std::isfinite(dt_) || dt_ <= 0)
+    throw inputError("time_step: dt must be a finite number > 0 (got ", dt_, " s)");
+  validate(damping_);
+}
+
+void CoverIntegrator::updateForces(GrainState& state) const {
+  if (state.u.size() != static_cast<Eigen::Index>(cover_.dofCount()))
+    throw inputError("state: ", state.u.size(), " displacement DOFs for a cover with ",
+                     cover_.dofCount());
+  state.force = state.externalForce - internalForce(cover_, material_, state.u);
+  state.forcesCurrent = true;
+}
+
+void CoverIntegrator::halfKick(GrainState& s, bool first) const {
+  // Damping force d = f~ - f - c m v (v = v(n) in the first half, v(n+1) in the implicit second
+  // half); its work over the half step is d . (dt/2) v(n+1/2) (trapezoidal over the step).
+  const Real h = 0.5 * dt_, alpha = damping_.localDamping, c = damping_.viscousDamping;
+  Real work = 0;
+  for (Eigen::Index i = 0; i < s.v.size(); ++i) {
+    const Real m = s.mass[i];
+    if (!(m > 0)) continue;
+    const Real f = alpha > 0 ? cundallDampedForce(s.force[i], s.v[i], alpha) : s.force[i];
+    if (first) {
+      const Real d = f - s.force[i] - c * m * s.v[i];
+      s.v[i] = (1 - c * h) * s.v[i] + h * f / m;
+      work += d * h * s.v[i];
+    } else {
+      const Real vHalf = s.v[i];
+      s.v[i] = (vHalf + h * f / m) / (1 + c * h);
+      work += (f - s.force[i] - c * m * s.v[i]) * h * vHalf;
+    }
+  }
+  s.dampingDissipation -= work;
+}
+
+void CoverIntegrator::step(GrainState& s) const {
+  if (!s.forcesCurrent) updateForces(s);
+  halfKick(s, true);
+  s.u += dt_ * s.v;
+  updateForces(s);
+  halfKick(s, false);
+  s.time += dt_;
+  ++s.steps;
+}
+
+void CoverIntegrator::run(GrainState& s, std::size_t count) const {
+  for (std::size_t i = 0; i < count; ++i) step(s);
+}
+
+}  // namespace capnmm

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+// damping.hpp: DampingParameters, Cundall local damping and mass-proportional viscous damping of
+// the explicit integrator.
+#pragma once
+
+#include "core/math.hpp"
+
+namespace capnmm {
+
+/// DampingParameters: both off by default (an undamped, energy-conserving integration).
+struct DampingParameters {
+  /// Cundall local damping alpha in [0, 1): each DOF's force f becomes f (1 - alpha sign(f v))
+  /// [-]; YADE's default for quasi-static runs is 0.2, 0.7 settles fast.
+  Real localDamping = 0;
+  /// Mass-proportional viscous damping c >= 0: a force -c m v on every DOF [1/s]; a mode of
+  /// angular frequency omega gets the damping ratio c / (2 omega).
+  Real viscousDamping = 0;
+};
+
+/// Throws InputError naming `local_damping` (alpha outside [0, 1) or not finite) or
+/// `viscous_damping` (c < 0 or not finite).
+void validate(const DampingParameters& d);
+
+/// Cundall's damped force f (1 - alpha sign(f v)) = f - alpha |f| sign(v) [N/m]; sign(0) = 0.
+inline Real cundallDampedForce(Real f, Real v, Real alpha) {
+  const Real s = (v > 0) - (v < 0);
+  return f - alpha * std::abs(f) * s;
+}
+
+}  // namespace capnmm
