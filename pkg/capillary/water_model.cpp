@@ -279,22 +279,44 @@ bool WaterModel::insideDomain(const Ring& ring) const {
                      [&](const Vec2& p) { return domainShape_->containsStrictly(p, tol); });
 }
 
+std::vector<int> WaterModel::intruders(const Bridge& b) const {
+  // Third bodies that reach into the bridge's region (penalty contacts let grains overlap).
+  const int first = b.menisci.front().first, second = b.menisci.front().second;
+  std::vector<int> out;
+  for (int k : bodyGrid_->query(b.box)) {
+    if (k == first || k == second) continue;
+    const ConvexPolygon& shape = bodies_[static_cast<std::size_t>(k)].shape;
+    bool meets = std::any_of(shape.vertices().begin(), shape.vertices().end(),
+                             [&](const Vec2& v) { return b.contains(v); });
+    for (std::size_t i = 0; !meets && i < b.chords.size(); ++i) {
+      const Vec2& p = b.chords[i];
+      const Vec2& q = b.chords[(i + 1) % b.chords.size()];
+      for (std::size_t e = 0; !meets && e < shape.size(); ++e)
+        meets = !intersectSegments(p, q, shape.vertex(e), shape.vertex(e + 1), -1e-9).empty();
+    }
+    if (meets) out.push_back(k);
+  }
+  return out;
+}
+
 IntPaths WaterModel::clusterWater(const Distribution& d, const std::vector<int>& cluster) const {
-  IntPaths rings;
+  IntPaths rings, solids;
   bool inside = true;
   for (int k : cluster) {
     const Bridge& b = d.bridges[static_cast<std::size_t>(k)];
     rings.push_back(frame_->toPath(fineRing(d, k)));
     inside = inside && insideDomain(b.chords);
+    for (int body : intruders(b))
+      solids.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(body)].shape.vertices()));
   }
-  IntPaths water = unite(rings);
+  IntPaths water = solids.empty() ? unite(rings) : subtract(unite(rings), solids);
   return inside ? water : intersect(water, domain_);
 }
 
 Real WaterModel::clusterArea(const Distribution& d, const std::vector<int>& cluster) const {
   if (cluster.size() == 1) {
     const Bridge& b = d.bridges[static_cast<std::size_t>(cluster.front())];
-    if (insideDomain(b.chords)) return b.area;
+    if (insideDomain(b.chords) && intruders(b).empty()) return b.area;
   }
   return frame_->area(clusterWater(d, cluster));
 }
@@ -564,7 +586,7 @@ CapillaryResult WaterModel::evaluate(Real radius) const {
   };
   for (const auto& cluster : d.clusters) {
     const Bridge& b = d.bridges[static_cast<std::size_t>(cluster.front())];
-    if (cluster.size() == 1 && insideDomain(b.chords))
+    if (cluster.size() == 1 && insideDomain(b.chords) && intruders(b).empty())
       out.water.push_back({fineRing(d, cluster.front()), {}});
     else
       addRegions(clusterWater(d, cluster));

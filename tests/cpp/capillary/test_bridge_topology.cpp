@@ -76,5 +76,21 @@ TEST(BridgeTopology, OutputHoldsNoRoundOffSlivers) {
   }
 }
 
+TEST(BridgeTopology, GrainReachingIntoABridgeIsNotCountedAsWater) {
+  // Two unit squares face to face across a gap h = 0.1 (pinned bridge, theta = 0, r = 0.3) and
+  // a small square C half sunk into the left face, sticking 0.05 into the gap: the water is the
+  // pinned bridge minus the part of C in the gap, 0.05 x 0.1.
+  const Real h = 0.1, r = 0.3;
+  const std::vector<CapillaryBody> bodies = {
+      scene::polygonBody(scene::squareRing(0, 0, 1, 1), 0, "A"),
+      scene::polygonBody(scene::squareRing(1 + h, 0, 2 + h, 1), 0, "B"),
+      scene::polygonBody(scene::squareRing(0.95, 0.45, 1.05, 0.55), 0, "C")};
+  CapillaryOptions o;
+  o.maxOverlap = 0.6;
+  const CapillarySolver solver(bodies, o);
+  const Real expected = reference::platesPinnedArea(h, 1.0, r) - 0.05 * 0.1;
+  EXPECT_LT(relErr(solver.solveRadius(r).waterArea, expected), 1e-6);
+}
+
 }  // namespace
 }  // namespace capnmm
