@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: MIT
+#include "contact/Ig2_Polygon_Polygon_VertexEdgeGeom.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/errors.hpp"
+
+namespace capnmm {
+
+namespace {
+
+std::size_t next(std::size_t i, std::size_t n) { return (i + 1) % n; }
+std::size_t prev(std::size_t i, std::size_t n) { return (i + n - 1) % n; }
+
+Vec2 edgeNormal(const std::vector<Vec2>& v, std::size_t j) {
+  return perpRight(v[next(j, v.size())] - v[j]).normalized();
+}
+
+// Distance from p to segment [a, b] [m].
+Real segmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 e = b - a;
+  const Real t = std::clamp((p - a).dot(e) / e.squaredNorm(), Real(0), Real(1));
+  return (a + t * e - p).norm();
+}
+
+// Signed distance of p to the convex ring v: negative inside, Euclidean outside [m].
+Real signedDistance(const std::vector<Vec2>& v, const Vec2& p) {
+  Real maxPlane = -std::numeric_limits<Real>::infinity();
+  for (std::size_t j = 0; j < v.size(); ++j)
+    maxPlane = std::max(maxPlane, edgeNormal(v, j).dot(p - v[j]));
+  if (maxPlane <= 0) return maxPlane;
+  Real d = std::numeric_limits<Real>::infinity();
+  for (std::size_t j = 0; j < v.size(); ++j)
+    d = std::min(d, segmentDistance(p, v[j], v[next(j, v.size())]));
+  return d;
+}
+
+// Length of the overlap of segment [p0, p1] projected on edge j of q [m].
+Real overlapLength(const Vec2& p0, const Vec2& p1, const Vec2& q0, const Vec2& tangent, Real len) {
+  const Real s0 = (p0 - q0).dot(tangent), s1 = (p1 - q0).dot(tangent);
+  return std::max(Real(0), std::min(std::max(s0, s1), len) - std::max(std::min(s0, s1), Real(0)));
+}
+
+struct Candidate {
+  VertexEdgeGeom geom;
+  int nearVertex = -1;  // edge-body vertex next to the foot (angle-angle), else -1
+};
+
+// Contacts of p's vertices against q's edges, appended to out.
+void vertexPass(const Ig2_Polygon_Polygon_VertexEdgeGeom& ig, const std::vector<Vec2>& p, int bodyP,
+                const std::vector<Vec2>& q, int bodyQ, std::vector<Candidate>& out) {
+  const std::size_t np = p.size(), nq = q.size();
+  const Real cosTol = std::cos(ig.parallelTolerance);
+  for (std::size_t i = 0; i < np; ++i) {
+    const Vec2& x = p[i];
+    if (signedDistance(q, x) > ig.reach) continue;
+    const Vec2 nPrev = edgeNormal(p, prev(i, np)), nNext = edgeNormal(p, i);
+    const Vec2 bisector = nPrev + nNext;
+    int best = -1;
+    Real bestDist = std::numeric_limits<Real>::infinity();
+    for (std::size_t j = 0; j < nq; ++j) {
+      if (edgeNormal(q, j).dot(bisector) >= 0) continue;
+      const Real d = segmentDistance(x, q[j], q[next(j, nq)]);
+      if (d < bestDist) bestDist = d, best = static_cast<int>(j);
+    }
+    if (best < 0) continue;
+    const std::size_t j = static_cast<std::size_t>(best);
+    const Vec2 q0 = q[j], q1 = q[next(j, nq)];
+    Candidate c;
+    VertexEdgeGeom& g = c.geom;
+    g.vertexBody = bodyP, g.vertexIndex = static_cast<int>(i);
+    g.edgeBody = bodyQ, g.edgeIndex = best;
+    g.vertex = x;
+    g.edgeLength = (q1 - q0).norm();
+    g.tangent = (q1 - q0) / g.edgeLength;
+    g.normal = perpRight(g.tangent);
+    g.gap = g.normal.dot(x - q0);
+    g.tangentialPosition = g.tangent.dot(x - q0);
+    g.t = std::clamp(g.tangentialPosition / g.edgeLength, Real(0), Real(1));
+    g.point = x - 0.5 * g.gap * g.normal;
+    const Real corner = ig.cornerTolerance * g.edgeLength;
+    if (g.t * g.edgeLength <= corner)
+      c.nearVertex = best;
+    else if ((1 - g.t) * g.edgeLength <= corner)
+      c.nearVertex = static_cast<int>(next(j, nq));
+    if (nPrev.dot(g.normal) < -cosTol) {
+      g.kind = ContactKind::EdgeEdge;
+      g.length = 0.5 * overlapLength(p[prev(i, np)], x, q0, g.tangent, g.edgeLength);
+    } else if (nNext.dot(g.normal) < -cosTol) {
+      g.kind = ContactKind::EdgeEdge;
+      g.length = 0.5 * overlapLength(x, p[next(i, np)], q0, g.tangent, g.edgeLength);
+    } else if (c.nearVertex >= 0) {
+      g.kind = ContactKind::AngleAngle;
+    }
+    out.push_back(c);
+  }
+}
+
+}  // namespace
+
+void Ig2_Polygon_Polygon_VertexEdgeGeom::validate() const {
+  if (!(reach >= 0) || !std::isfinite(reach))
+    throw inputError("reach: must be a finite number >= 0 (got ", reach, " m)");
+  if (!(parallelTolerance >= 0 && parallelTolerance < kPi / 2))
+    throw inputError("parallel_tolerance: must be in [0, pi/2) (got ", parallelTolerance, " rad)");
+  if (!(cornerTolerance >= 0 && cornerTolerance < 0.5))
+    throw inputError("corner_tolerance: must be in [0, 0.5) (got ", cornerTolerance, ")");
+}
+
+std::vector<VertexEdgeGeom> Ig2_Polygon_Polygon_VertexEdgeGeom::operator()(
+    const std::vector<Vec2>& a, int bodyA, const std::vector<Vec2>& b, int bodyB) const {
+  validate();
+  if (a.size() < 3) throw inputError("polygon_a: needs at least 3 vertices (got ", a.size(), ")");
+  if (b.size() < 3) throw inputError("polygon_b: needs at least 3 vertices (got ", b.size(), ")");
+  std::vector<Candidate> c;
+  vertexPass(*this, a, bodyA, b, bodyB, c);
+  const std::size_t nA = c.size();
+  vertexPass(*this, b, bodyB, a, bodyA, c);
+  // Mutual corners: vertex i of A next to vertex k of B and vertex k of B next to vertex i of A.
+  std::vector<bool> keep(c.size(), true);
+  for (std::size_t u = 0; u < nA; ++u)
+    for (std::size_t v = nA; v < c.size(); ++v) {
+      if (c[u].nearVertex != c[v].geom.vertexIndex || c[v].nearVertex != c[u].geom.vertexIndex)
+        continue;
+      if (c[v].geom.gap > c[u].geom.gap)
+        keep[u] = false;
+      else
+        keep[v] = false;
+    }
+  std::vector<VertexEdgeGeom> out;
+  for (std::size_t u = 0; u < c.size(); ++u)
+    if (keep[u]) out.push_back(c[u].geom);
+  return out;
+}
+
+}  // namespace capnmm

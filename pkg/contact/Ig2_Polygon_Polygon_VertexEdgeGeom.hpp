@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+// Ig2_Polygon_Polygon_VertexEdgeGeom.hpp: narrow phase of the grain-based contact, vertex-edge
+// contacts between two convex polygons; 2D, SI.
+#pragma once
+
+#include <vector>
+
+#include "contact/vertex_edge_geom.hpp"
+#include "geometry/convex_polygon.hpp"
+
+namespace capnmm {
+
+/// Ig2_Polygon_Polygon_VertexEdgeGeom: vertex-edge contacts of two convex polygons.
+///
+/// Every vertex p of one polygon whose signed distance to the other is <= reach is paired with
+/// the nearest edge (segment distance) among the other's edges that face it (edge normal opposed
+/// to the vertex's outward bisector); ties go to the lower edge index. Then:
+///  - EdgeEdge: an edge adjacent to p is antiparallel to the chosen edge within
+///    parallelTolerance. Two overlapping edges thus give two contacts, the overlap's two ends
+///    (the paper's decomposition into two angle-edge contacts); length = half the overlap.
+///  - AngleAngle: the foot of p lies within cornerTolerance * edge length of an edge end.
+///  - AngleEdge: otherwise.
+/// When a vertex of A and a vertex of B each land next to the other (mutual corners) only the
+/// contact with the larger gap is kept (A's on a tie). Output order: A's vertices by index, then
+/// B's. Vertices are the current positions, anticlockwise, convex.
+class Ig2_Polygon_Polygon_VertexEdgeGeom {
+ public:
+  Real reach = 0;                      ///< detection distance outside the edge body [m]
+  Real parallelTolerance = kPi / 180;  ///< largest angle for antiparallel edges [rad]
+  Real cornerTolerance = 0.05;         ///< foot this close to an edge end = angle-angle [-]
+
+  /// Throws InputError naming the field for a negative or non-finite parameter.
+  void validate() const;
+
+  std::vector<VertexEdgeGeom> operator()(const std::vector<Vec2>& a, int bodyA,
+                                         const std::vector<Vec2>& b, int bodyB) const;
+  std::vector<VertexEdgeGeom> operator()(const ConvexPolygon& a, int bodyA, const ConvexPolygon& b,
+                                         int bodyB) const {
+    return (*this)(a.vertices(), bodyA, b.vertices(), bodyB);
+  }
+};
+
+}  // namespace capnmm
