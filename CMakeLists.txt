@@ -65,6 +65,7 @@ capnmm_add_library(capnmm_geometry geometry capnmm_core)
 capnmm_add_library(capnmm_cover cover capnmm_geometry)
 capnmm_add_library(capnmm_integrator integrator capnmm_cover)
 capnmm_add_library(capnmm_contact contact capnmm_geometry)
+capnmm_add_library(capnmm_dynamics dynamics capnmm_integrator capnmm_contact)
 capnmm_add_library(capnmm_capillary capillary capnmm_geometry capnmm_polyclipping)
 capnmm_add_library(capnmm_io io capnmm_capillary nlohmann_json::nlohmann_json)
 

@@ -47,9 +47,17 @@ void CoverIntegrator::halfKick(GrainState& s, bool first) const {
 }
 
 void CoverIntegrator::step(GrainState& s) const {
+  beginStep(s);
+  endStep(s);
+}
+
+void CoverIntegrator::beginStep(GrainState& s) const {
   if (!s.forcesCurrent) updateForces(s);
   halfKick(s, true);
   s.u += dt_ * s.v;
+}
+
+void CoverIntegrator::endStep(GrainState& s) const {
   updateForces(s);
   halfKick(s, false);
   s.time += dt_;

@@ -37,8 +37,14 @@ class CoverIntegrator {
 
   /// state.force = f_ext - f_int(state.u); sets state.forcesCurrent.
   void updateForces(GrainState& state) const;
-  /// One step (updates forces first if !state.forcesCurrent).
+  /// One step (updates forces first if !state.forcesCurrent); = beginStep then endStep.
   void step(GrainState& state) const;
+  /// First half of a step: the first half kick with state.force, then u(n+1) = u(n) + dt
+  /// v(n+1/2). Between beginStep and endStep a caller may set externalForce from u(n+1)
+  /// (contact forces), keeping the scheme velocity Verlet for position-dependent loads.
+  void beginStep(GrainState& state) const;
+  /// Second half: f(n+1) = f_ext - f_int(u(n+1)), the second half kick, time and step count.
+  void endStep(GrainState& state) const;
   /// `count` steps.
   void run(GrainState& state, std::size_t count) const;
 
