@@ -71,6 +71,9 @@ struct Bridge {
   /// A half closed across a gap stands only if the pore across its neck fills with water.
   bool acrossGap = false;
   Vec2 acrossNeck{0, 0};  ///< a point just across the neck from the water
+  /// Bodies other than its own two that reach into the region (overlapping grains); the
+  /// water is then measured with them subtracted.
+  std::vector<int> intruders;
 
   /// True if p lies in the water region.
   bool contains(const Vec2& p) const;

@@ -171,6 +171,7 @@ std::vector<Bridge> WaterModel::findBridges(Real radius) const {
     if (two)
       if (auto b = halfBridge(*two, wj, wi, back, gap)) bridges.push_back(std::move(*b));
   }
+  for (Bridge& b : bridges) b.intruders = findIntruders(b);
   return bridges;
 }
 
@@ -279,7 +280,7 @@ bool WaterModel::insideDomain(const Ring& ring) const {
                      [&](const Vec2& p) { return domainShape_->containsStrictly(p, tol); });
 }
 
-std::vector<int> WaterModel::intruders(const Bridge& b) const {
+std::vector<int> WaterModel::findIntruders(const Bridge& b) const {
   // Third bodies that reach into the bridge's region (penalty contacts let grains overlap).
   const int first = b.menisci.front().first, second = b.menisci.front().second;
   std::vector<int> out;
@@ -306,7 +307,7 @@ IntPaths WaterModel::clusterWater(const Distribution& d, const std::vector<int>&
     const Bridge& b = d.bridges[static_cast<std::size_t>(k)];
     rings.push_back(frame_->toPath(fineRing(d, k)));
     inside = inside && insideDomain(b.chords);
-    for (int body : intruders(b))
+    for (int body : b.intruders)
       solids.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(body)].shape.vertices()));
   }
   IntPaths water = solids.empty() ? unite(rings) : subtract(unite(rings), solids);
@@ -316,7 +317,7 @@ IntPaths WaterModel::clusterWater(const Distribution& d, const std::vector<int>&
 Real WaterModel::clusterArea(const Distribution& d, const std::vector<int>& cluster) const {
   if (cluster.size() == 1) {
     const Bridge& b = d.bridges[static_cast<std::size_t>(cluster.front())];
-    if (insideDomain(b.chords) && intruders(b).empty()) return b.area;
+    if (insideDomain(b.chords) && b.intruders.empty()) return b.area;
   }
   return frame_->area(clusterWater(d, cluster));
 }
@@ -586,7 +587,7 @@ CapillaryResult WaterModel::evaluate(Real radius) const {
   };
   for (const auto& cluster : d.clusters) {
     const Bridge& b = d.bridges[static_cast<std::size_t>(cluster.front())];
-    if (cluster.size() == 1 && insideDomain(b.chords) && intruders(b).empty())
+    if (cluster.size() == 1 && insideDomain(b.chords) && b.intruders.empty())
       out.water.push_back({fineRing(d, cluster.front()), {}});
     else
       addRegions(clusterWater(d, cluster));

@@ -66,7 +66,7 @@ class WaterModel {
   Real clusterArea(const Distribution& d, const std::vector<int>& cluster) const;
   IntPaths clusterWater(const Distribution& d, const std::vector<int>& cluster) const;
   /// Bodies other than its own two that reach into a bridge's region.
-  std::vector<int> intruders(const Bridge& b) const;
+  std::vector<int> findIntruders(const Bridge& b) const;
   /// Cells whose air is one pocket (joined by throats no bridge closes).
   struct Pocket {
     std::vector<int> cells;
