@@ -5,7 +5,8 @@
 // stretches between them. Where the bodies leave a gap, the full bridge is built from both
 // menisci. Where they touch or overlap slightly (penalty contact), the bridge splits at the neck
 // (the touching point, or the two crossing points of the boundaries) into two halves, each
-// closed by one meniscus; a half whose twin meniscus is blocked by a third body stands alone.
+// closed by one meniscus. Across a gap, a half whose twin is missing (blocked by a third body,
+// or still crossing it below the bridging radius) stands only if the pore behind its neck fills.
 #pragma once
 
 #include <optional>
