@@ -123,7 +123,7 @@ bool finish(Bridge& b) {
   for (const Meniscus& m : b.menisci) b.area -= segmentArea(m);
   if (!(b.area > 0)) return false;
   b.box = {b.chords[0], b.chords[0]};
-  for (const Vec2& p : b.chords) b.box.lo = b.box.lo.cwiseMin(p), b.box.hi = b.box.hi.cwiseMax(p);
+  for (const Vec2& p : b.chords) b.box.include(p);
   return true;
 }
 

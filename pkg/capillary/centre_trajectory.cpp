@@ -17,7 +17,7 @@ Aabb arcBox(const Arc& arc) {
     const Real angle = k * kPi / 2;
     if (arc.containsAngle(angle, 0)) {
       const Vec2 p = arc.pointAt(angle);
-      box.lo = box.lo.cwiseMin(p), box.hi = box.hi.cwiseMax(p);
+      box.include(p);
     }
   }
   return box;
@@ -70,7 +70,7 @@ std::vector<CtPiece> centreTrajectory(const ConvexPolygon& shape, Real radius, R
 
 Aabb boundingBox(const std::vector<CtPiece>& ct) {
   Aabb box = ct.front().box;
-  for (const auto& p : ct) box.lo = box.lo.cwiseMin(p.box.lo), box.hi = box.hi.cwiseMax(p.box.hi);
+  for (const auto& p : ct) box.include(p.box);
   return box;
 }
 

@@ -116,7 +116,7 @@ PoreCells::PoreCells(const std::vector<CapillaryBody>& bodies, const std::vector
     cell.box = {frame.toReal(r.outer[0]), frame.toReal(r.outer[0])};
     for (const auto& p : r.outer) {
       const Vec2 q = frame.toReal(p);
-      cell.box.lo = cell.box.lo.cwiseMin(q), cell.box.hi = cell.box.hi.cwiseMax(q);
+      cell.box.include(q);
       if ((p.X <= lo.X || p.Y <= lo.Y || p.X >= hi.X || p.Y >= hi.Y)) cell.open = true;
     }
     cell.area = frame.area(r.paths());

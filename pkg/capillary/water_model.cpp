@@ -56,7 +56,7 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
     boxes.push_back(b.shape.aabb());
   }
   Aabb all = boxes.front();
-  for (const auto& b : boxes) all.lo = all.lo.cwiseMin(b.lo), all.hi = all.hi.cwiseMax(b.hi);
+  for (const auto& b : boxes) all.include(b);
   lengthScale_ = (all.hi - all.lo).norm();
   const Real cell = suggestedCellSize(boxes, 1e-6 * lengthScale_);
   typicalSize_ = cell;
@@ -69,8 +69,7 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
   Aabb reach = all;
   if (options_.domain) {
     domainShape_ = std::make_unique<ConvexPolygon>(*options_.domain, "domain");
-    reach.lo = reach.lo.cwiseMin(domainShape_->aabb().lo);
-    reach.hi = reach.hi.cwiseMax(domainShape_->aabb().hi);
+    reach.include(domainShape_->aabb());
   }
   extent_ = reach.inflated(0.5 * lengthScale_);
   frame_ = std::make_unique<IntegerFrame>(extent_);
@@ -379,7 +378,7 @@ IntPaths WaterModel::pocketAir(const Distribution& d, const Pocket& pocket,
   for (int c : pocket.cells) {
     const PoreCell& cell = cells[static_cast<std::size_t>(c)];
     for (const auto& p : cell.region.paths()) air.push_back(p);
-    box.lo = box.lo.cwiseMin(cell.box.lo), box.hi = box.hi.cwiseMax(cell.box.hi);
+    box.include(cell.box);
   }
   for (int t : pocket.openThroats)
     for (const auto& p : cells_->throats()[static_cast<std::size_t>(t)].slit) air.push_back(p);
@@ -530,7 +529,7 @@ Real WaterModel::enclosedPart(const Distribution& d, const std::vector<int>& clu
   Aabb box = d.bridges[static_cast<std::size_t>(cluster.front())].box;
   for (int k : cluster) {
     const Aabb& b = d.bridges[static_cast<std::size_t>(k)].box;
-    box.lo = box.lo.cwiseMin(b.lo), box.hi = box.hi.cwiseMax(b.hi);
+    box.include(b);
   }
   IntPaths enclosed;
   for (int c : cells_->cellsNear(box))
@@ -611,7 +610,7 @@ void WaterModel::addForces(const Distribution& d, Real radius, CapillaryResult& 
     Aabb box{frame_->toReal(pore.outer[0]), frame_->toReal(pore.outer[0])};
     for (const auto& p : pore.outer) {
       const Vec2 q = frame_->toReal(p);
-      box.lo = box.lo.cwiseMin(q), box.hi = box.hi.cwiseMax(q);
+      box.include(q);
     }
     for (int b : bodyGrid_->query(box.inflated(push))) {
       const ConvexPolygon& shape = bodies_[static_cast<std::size_t>(b)].shape;

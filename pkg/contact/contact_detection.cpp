@@ -14,7 +14,7 @@ std::vector<VertexEdgeGeom> detectContacts(const std::vector<std::vector<Vec2>>&
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (bodies[i].empty()) throw inputError("bodies[", i, "]: has no vertices");
     Aabb box{bodies[i][0], bodies[i][0]};
-    for (const Vec2& p : bodies[i]) box.lo = box.lo.cwiseMin(p), box.hi = box.hi.cwiseMax(p);
+    for (const Vec2& p : bodies[i]) box.include(p);
     boxes.push_back(box.inflated(0.5 * ig.reach));
   }
   std::vector<VertexEdgeGeom> out;

@@ -12,7 +12,7 @@ constexpr long kMaxCellsPerAxis = 4096;
 AabbGrid::AabbGrid(const std::vector<Aabb>& boxes, Real cell) : boxes_(boxes), cell_(cell) {
   if (boxes_.empty()) return;
   Aabb all = boxes_[0];
-  for (const auto& b : boxes_) all.lo = all.lo.cwiseMin(b.lo), all.hi = all.hi.cwiseMax(b.hi);
+  for (const auto& b : boxes_) all.include(b);
   origin_ = all.lo;
   const Vec2 span = all.hi - all.lo;
   cell_ = std::max({cell_, span.x() / kMaxCellsPerAxis, span.y() / kMaxCellsPerAxis, 1e-300});

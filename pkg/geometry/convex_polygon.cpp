@@ -117,8 +117,7 @@ ConvexPolygon::ConvexPolygon(std::vector<Vec2> v, const std::string& label) {
     perimeter_ += e.norm();
     normals_.push_back(perpRight(e).normalized());
     c += (p + q) * cross(p, q);
-    aabb_.lo = aabb_.lo.cwiseMin(p);
-    aabb_.hi = aabb_.hi.cwiseMax(p);
+    aabb_.include(p);
   }
   centroid_ = c / (6 * area_);
 }

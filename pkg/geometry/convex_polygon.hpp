@@ -16,6 +16,10 @@ struct Aabb {
     return lo.x() <= o.hi.x() && o.lo.x() <= hi.x() && lo.y() <= o.hi.y() && o.lo.y() <= hi.y();
   }
   Aabb inflated(Real d) const { return {lo - Vec2(d, d), hi + Vec2(d, d)}; }
+  /// Grows the box to contain p.
+  void include(const Vec2& p) { lo = lo.cwiseMin(p), hi = hi.cwiseMax(p); }
+  /// Grows the box to contain b.
+  void include(const Aabb& b) { lo = lo.cwiseMin(b.lo), hi = hi.cwiseMax(b.hi); }
 };
 
 /// Convex polygon with anticlockwise, distinct, strictly convex vertices [m].

@@ -104,7 +104,7 @@ void bindCentreTrajectory(py::module_& m) {
         const auto ccw = centreTrajectory(second, radius, thetaSecond, CtVariant::Anticlockwise);
         // The same length tolerance as MeniscusSearch::find (1e-10 of the pair's extent).
         Aabb box = first.aabb();
-        box.lo = box.lo.cwiseMin(second.aabb().lo), box.hi = box.hi.cwiseMax(second.aabb().hi);
+        box.include(second.aabb());
         py::list out;
         for (const CtCrossing& c : crossings(cw, ccw, 1e-10 * (box.hi - box.lo).norm())) {
           py::dict d;
