@@ -68,6 +68,7 @@ capnmm_add_library(capnmm_contact contact capnmm_geometry)
 capnmm_add_library(capnmm_dynamics dynamics capnmm_integrator capnmm_contact)
 capnmm_add_library(capnmm_capillary capillary capnmm_geometry capnmm_polyclipping)
 capnmm_add_library(capnmm_io io capnmm_capillary nlohmann_json::nlohmann_json)
+capnmm_add_library(capnmm_scene scene capnmm_dynamics capnmm_io)
 
 # CLI: build/bin/capnmm
 file(GLOB CAPNMM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/pkg/cli/*.cpp)

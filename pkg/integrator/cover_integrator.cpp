@@ -55,11 +55,13 @@ void CoverIntegrator::beginStep(GrainState& s) const {
   if (!s.forcesCurrent) updateForces(s);
   halfKick(s, true);
   s.u += dt_ * s.v;
+  s.midStep = true;
 }
 
 void CoverIntegrator::endStep(GrainState& s) const {
   updateForces(s);
   halfKick(s, false);
+  s.midStep = false;
   s.time += dt_;
   ++s.steps;
 }

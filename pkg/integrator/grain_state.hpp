@@ -22,6 +22,7 @@ struct GrainState {
   Real time = 0;                  ///< simulated time [s]
   Real dampingDissipation = 0;    ///< energy removed by the damping forces, >= 0 [J/m]
   std::size_t steps = 0;          ///< steps taken [-]
+  bool midStep = false;           ///< between beginStep and endStep: v is v(n+1/2)
 
   Eigen::Index dofCount() const { return u.size(); }
 };

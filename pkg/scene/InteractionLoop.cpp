@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+#include "scene/InteractionLoop.hpp"
+
+#include <algorithm>
+
+#include "dynamics/contact_transfer.hpp"
+#include "scene/scene.hpp"
+
+namespace capnmm {
+
+namespace {
+
+// The edge point of the unclamped foot parameter and its split (1 - t, t) onto the edge ends.
+Real footParameter(const VertexEdgeGeom& g) {
+  return g.edgeLength > 0 ? g.tangentialPosition / g.edgeLength : g.t;
+}
+
+void addRigidForce(RigidState& s, const Vec2& point, const Vec2& force) {
+  s.force += force;
+  s.torque += cross(point - s.position, force);
+}
+
+}  // namespace
+
+void applyContactForce(const VertexEdgeGeom& g, const ContactForce& f, Body& vb, Body& eb) {
+  if (f.state == ContactState::Open) return;
+  if (vb.isDeformable()) {
+    DeformableGrain& a = vb.grain();
+    addPointForce(a.boundary.vertexWeights(static_cast<std::size_t>(g.vertexIndex)),
+                  f.forceOnVertexBody, a.state.externalForce);
+    a.state.forcesCurrent = false;
+  } else {
+    addRigidForce(vb.rigid(), g.vertex, f.forceOnVertexBody);
+  }
+  const auto i = static_cast<std::size_t>(g.edgeIndex);
+  const std::size_t j = (i + 1) % eb.current().size();
+  const Real t = footParameter(g);
+  if (eb.isDeformable()) {
+    DeformableGrain& b = eb.grain();
+    addPointForce(b.boundary.vertexWeights(i), (1 - t) * f.forceOnEdgeBody, b.state.externalForce);
+    addPointForce(b.boundary.vertexWeights(j), t * f.forceOnEdgeBody, b.state.externalForce);
+    b.state.forcesCurrent = false;
+  } else {
+    const Vec2 p = (1 - t) * eb.current()[i] + t * eb.current()[j];
+    addRigidForce(eb.rigid(), p, f.forceOnEdgeBody);
+  }
+}
+
+Real InteractionLoop::contactStiffnessBound(const Scene& scene) const {
+  const GrainMat* stiffest = nullptr;
+  for (const auto& b : scene.bodies())
+    if (!stiffest || b->contactMaterial().youngModulus > stiffest->youngModulus)
+      stiffest = &b->contactMaterial();
+  return stiffest ? phys(*stiffest, *stiffest).kn : 0;
+}
+
+void InteractionLoop::action(Scene& scene) {
+  geom.validate();
+  phys.validate();
+  InteractionContainer& ic = scene.interactions;
+  ic.geoms.clear();
+  for (const auto& [i, j] : ic.potentialPairs) {
+    const Body& a = scene.body(i);
+    const Body& b = scene.body(j);
+    if (a.fixed() && b.fixed()) continue;
+    const auto c = geom(a.current(), i, b.current(), j);
+    ic.geoms.insert(ic.geoms.end(), c.begin(), c.end());
+  }
+  ic.phys.clear();
+  ic.phys.reserve(ic.geoms.size());
+  for (const VertexEdgeGeom& g : ic.geoms)
+    ic.phys.push_back(
+        phys(scene.body(g.vertexBody).contactMaterial(), scene.body(g.edgeBody).contactMaterial()));
+  ic.forces = law.applyAll(ic.geoms, ic.phys);
+  for (std::size_t k = 0; k < ic.geoms.size(); ++k)
+    applyContactForce(ic.geoms[k], ic.forces[k], scene.body(ic.geoms[k].vertexBody),
+                      scene.body(ic.geoms[k].edgeBody));
+  if (!scene.trackEnergy) return;
+  Real e = 0;
+  for (std::size_t k = 0; k < ic.geoms.size(); ++k) {
+    e += contactSpringEnergy(ic.geoms[k], ic.phys[k]);
+    if (ic.phys[k].ks > 0 && ic.forces[k].state != ContactState::Open)
+      e += 0.5 * ic.forces[k].shearForce * ic.forces[k].shearForce / ic.phys[k].ks;
+  }
+  scene.energy.contact = e;
+  scene.energy.friction = law.totalSlipWork();
+}
+
+}  // namespace capnmm

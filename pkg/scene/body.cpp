@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: MIT
+#include "scene/body.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "core/errors.hpp"
+#include "cover/simplex_integration.hpp"
+#include "integrator/critical_time_step.hpp"
+
+namespace capnmm {
+
+unsigned parseBlockedDofs(const std::string& letters, const std::string& field) {
+  unsigned mask = 0;
+  for (char c : letters) {
+    if (c == 'x')
+      mask |= kBlockX;
+    else if (c == 'y')
+      mask |= kBlockY;
+    else if (c == 'Z')
+      mask |= kBlockRotation;
+    else
+      throw inputError(field, ": letters must be among x, y, Z (2D: translations x, y and the ",
+                       "rotation Z; got '", letters, "')");
+  }
+  return mask;
+}
+
+std::string blockedDofLetters(unsigned mask) {
+  std::string s;
+  if (mask & kBlockX) s += 'x';
+  if (mask & kBlockY) s += 'y';
+  if (mask & kBlockRotation) s += 'Z';
+  return s;
+}
+
+Body::Body(BodyKind kind, const ConvexPolygon& shape, const GrainMat& contactMaterial)
+    : kind_(kind), reference_(shape), contactMaterial_(contactMaterial) {
+  contactMaterial_.validate();
+}
+
+std::shared_ptr<Body> Body::deformable(const ConvexPolygon& shape, const ElasticMaterial& material,
+                                       const GrainMat& contactMaterial, Real spacing) {
+  const MathematicalCover mesh(shape.aabb(), spacing);  // validates spacing
+  std::shared_ptr<Body> b(new Body(BodyKind::Deformable, shape, contactMaterial));
+  b->grain_ = std::make_unique<DeformableGrain>(shape, mesh, material, contactMaterial);
+  const DeformableGrain& g = *b->grain_;
+  b->elasticFrequency2_ = std::pow(maxFrequencyBound(g.cover, g.material), 2);
+  b->grainPointMass_ = std::numeric_limits<Real>::infinity();
+  for (std::size_t i = 0; i < g.boundary.size(); ++i)
+    b->grainPointMass_ =
+        std::min(b->grainPointMass_, contactPointMass(g.boundary.vertexWeights(i), g.state));
+  b->updateBoundary();
+  return b;
+}
+
+std::shared_ptr<Body> Body::rigid(const ConvexPolygon& shape, Real density,
+                                  const GrainMat& contactMaterial, unsigned blocked) {
+  if (!std::isfinite(density) || density <= 0)
+    throw inputError("density: must be a finite number > 0 (got ", density, " kg/m^3)");
+  if (blocked & ~kBlockAll)
+    throw inputError("blocked: mask ", blocked, " has bits other than x, y, Z");
+  std::shared_ptr<Body> b(new Body(BodyKind::Rigid, shape, contactMaterial));
+  const PolygonMoments m = polygonMoments(shape.vertices(), shape.vertex(0));
+  const Vec2 c = m.centroid();
+  const Mat2 j = m.centralSecondMoment();
+  b->rigid_.position = c;
+  b->rigid_.mass = density * m.area;
+  b->rigid_.inertia = density * j.trace();
+  b->rigid_.blocked = blocked;
+  for (const Vec2& v : shape.vertices()) b->local_.push_back(v - c);
+  b->updateBoundary();
+  return b;
+}
+
+DeformableGrain& Body::grain() {
+  if (!grain_) throw std::logic_error("Body::grain: body " + std::to_string(id) + " is rigid");
+  return *grain_;
+}
+
+const DeformableGrain& Body::grain() const {
+  if (!grain_) throw std::logic_error("Body::grain: body " + std::to_string(id) + " is rigid");
+  return *grain_;
+}
+
+void Body::updateBoundary() {
+  if (grain_) {
+    current_ = grain_->boundary.current(grain_->state.u);
+    return;
+  }
+  current_.resize(local_.size());
+  for (std::size_t i = 0; i < local_.size(); ++i)
+    current_[i] = rigid_.position + rotate(local_[i], rigid_.angle);
+}
+
+Aabb Body::bound() const {
+  Aabb box{current_[0], current_[0]};
+  for (const Vec2& p : current_) box.include(p);
+  return box;
+}
+
+Real Body::mass() const {
+  if (grain_) return grain_->state.mass.sum() / 2 / massScale_;
+  return rigid_.mass / massScale_;
+}
+
+void Body::setMassScale(Real factor) {
+  if (!std::isfinite(factor) || factor < 1)
+    throw inputError("mass_scale: must be a finite number >= 1 (got ", factor, ")");
+  const Real ratio = factor / massScale_;
+  if (grain_) {
+    grain_->state.mass *= ratio;
+    grain_->state.forcesCurrent = false;
+  } else {
+    rigid_.mass *= ratio;
+    rigid_.inertia *= ratio;
+  }
+  massScale_ = factor;
+}
+
+bool Body::fixed() const { return grain_ ? fixedGrain_ : rigid_.blocked == kBlockAll; }
+
+void Body::setFixed(bool fixed) {
+  if (grain_) {
+    fixedGrain_ = fixed;
+    if (fixed) grain_->state.v.setZero();
+  } else {
+    rigid_.blocked = fixed ? kBlockAll : 0;
+    if (fixed) rigid_.velocity.setZero(), rigid_.angularVelocity = 0;
+  }
+}
+
+}  // namespace capnmm
