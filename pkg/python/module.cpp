@@ -11,4 +11,5 @@ PYBIND11_MODULE(_capnmm, m) {
   m.attr("__version__") = CAPNMM_VERSION;
   capnmm::python::bindGeometry(m);
   capnmm::python::bindCapillary(m);
+  capnmm::python::bindCover(m);
 }
