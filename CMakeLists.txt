@@ -81,7 +81,7 @@ set_target_properties(capnmm_cli PROPERTIES OUTPUT_NAME capnmm RUNTIME_OUTPUT_DI
 # Python package: build/python/capnmm/{*.py, _capnmm*.so}
 file(GLOB CAPNMM_MODULE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/pkg/python/*.cpp)
 pybind11_add_module(_capnmm MODULE NO_EXTRAS ${CAPNMM_MODULE_SOURCES})
-target_link_libraries(_capnmm PRIVATE capnmm_io capnmm_integrator capnmm_contact)
+target_link_libraries(_capnmm PRIVATE capnmm_scene)
 target_compile_definitions(_capnmm PRIVATE CAPNMM_VERSION="${PROJECT_VERSION}")
 set_target_properties(_capnmm PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CAPNMM_PYTHON_DIR})
 

@@ -25,5 +25,6 @@ py::array_t<double> vecToArray(const Vec2& v);
 void bindGeometry(py::module_& m);
 void bindCapillary(py::module_& m);
 void bindCover(py::module_& m);
+void bindScene(py::module_& m);
 
 }  // namespace capnmm::python

@@ -12,4 +12,5 @@ PYBIND11_MODULE(_capnmm, m) {
   capnmm::python::bindGeometry(m);
   capnmm::python::bindCapillary(m);
   capnmm::python::bindCover(m);
+  capnmm::python::bindScene(m);
 }

@@ -38,7 +38,7 @@ class NmmIntegrator : public Engine {
     std::unique_ptr<CoverIntegrator> integrator;
   };
   std::vector<Slot> slots_;  // by body id
-  Real slotsDt_ = 0;                // the step and damping the slots were built with
+  Real slotsDt_ = 0;         // the step and damping the slots were built with
   DampingParameters slotsDamping_;
   // Accumulated this step: sum |net force| over free carriers and their count; energies.
   Real netForceSum_ = 0;

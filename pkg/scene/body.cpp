@@ -63,16 +63,32 @@ std::shared_ptr<Body> Body::rigid(const ConvexPolygon& shape, Real density,
   if (blocked & ~kBlockAll)
     throw inputError("blocked: mask ", blocked, " has bits other than x, y, Z");
   std::shared_ptr<Body> b(new Body(BodyKind::Rigid, shape, contactMaterial));
-  const PolygonMoments m = polygonMoments(shape.vertices(), shape.vertex(0));
-  const Vec2 c = m.centroid();
-  const Mat2 j = m.centralSecondMoment();
-  b->rigid_.position = c;
-  b->rigid_.mass = density * m.area;
-  b->rigid_.inertia = density * j.trace();
+  b->density_ = density;
   b->rigid_.blocked = blocked;
-  for (const Vec2& v : shape.vertices()) b->local_.push_back(v - c);
-  b->updateBoundary();
+  b->placeRigid();
   return b;
+}
+
+void Body::placeRigid() {
+  const PolygonMoments m = polygonMoments(reference_.vertices(), reference_.vertex(0));
+  const Vec2 c = m.centroid();
+  rigid_.position = c;
+  rigid_.angle = 0;
+  rigid_.velocity.setZero();
+  rigid_.angularVelocity = 0;
+  rigid_.mass = massScale_ * density_ * m.area;
+  rigid_.inertia = massScale_ * density_ * m.centralSecondMoment().trace();
+  rigid_.steps = 0;
+  local_.clear();
+  for (const Vec2& v : reference_.vertices()) local_.push_back(v - c);
+  updateBoundary();
+}
+
+void Body::reshape(const ConvexPolygon& shape) {
+  if (grain_)
+    throw std::logic_error("Body::reshape: body " + std::to_string(id) + " is deformable");
+  reference_ = shape;
+  placeRigid();
 }
 
 DeformableGrain& Body::grain() {

@@ -69,6 +69,10 @@ class Body {
   RigidState& rigid() { return rigid_; }
   const RigidState& rigid() const { return rigid_; }
 
+  /// A rigid body gets a new shape (at rest, angle 0, same density and blocked DOFs); throws
+  /// std::logic_error for a deformable grain (its cover is cut from the shape).
+  void reshape(const ConvexPolygon& shape);
+
   /// The undeformed polygon [m].
   const ConvexPolygon& reference() const { return reference_; }
   /// Current boundary vertices (anticlockwise) [m]; updated by updateBoundary().
@@ -108,7 +112,10 @@ class Body {
   ConvexPolygon reference_;
   GrainMat contactMaterial_;
   std::unique_ptr<DeformableGrain> grain_;
+  void placeRigid();  // mass, inertia, centroid and local vertices of reference_
+
   std::vector<Vec2> local_;  // rigid: reference vertices relative to the reference centroid
+  Real density_ = 0;         // rigid: [kg/m^3]
   RigidState rigid_;
   bool fixedGrain_ = false;
   Real massScale_ = 1;

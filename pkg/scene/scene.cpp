@@ -43,15 +43,7 @@ const Body& Scene::body(int id) const { return const_cast<Scene*>(this)->body(id
 
 void Scene::clear() {
   for (auto& b : bodies_) b->id = -1;
-  bodies_.clear();
-  engines.clear();
-  interactions = {};
-  energy = {};
-  time = 0;
-  iter = 0;
-  fixedDt_ = 0;
-  automaticDt_ = 0;
-  unbalancedForce = 0;
+  *this = Scene();
 }
 
 Real Scene::criticalTimeStep() const { return sceneCriticalTimeStep(*this); }

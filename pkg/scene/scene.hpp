@@ -48,7 +48,8 @@ class Scene {
   const std::vector<std::shared_ptr<Body>>& bodies() const { return bodies_; }
   Body& body(int id);
   const Body& body(int id) const;
-  /// Removes every body, interaction and engine and resets the clock.
+  /// Removes every body, interaction and engine and returns every setting (gravity, clock, dt,
+  /// energies) to its default.
   void clear();
 
   std::vector<std::shared_ptr<Engine>> engines;  ///< run in order each step

@@ -1,4 +1,4 @@
-"""capnmm: 2D capillary water on convex polygon bodies, in YADE's idiom.
+"""capnmm: 2D NMM grains and capillary water on convex polygon bodies, in YADE's idiom.
 
     from capnmm import O, Polygon, CapillaryEngine
     O.bodies.append(Polygon([(0, 0), (1e-3, 0), (1e-3, 1e-3), (0, 1e-3)]))
@@ -7,7 +7,8 @@
     O.run(1)
     print(O.engines[0].waterArea, O.engines[0].force)
 
-SI units; angles in radians (contactAngle), as in YADE. The C++ core is in capnmm._capnmm.
+Mechanics (deformable grains, contact, engines): see capnmm.mechanics. SI units, 2D per unit
+thickness; angles in radians (contactAngle), as in YADE. The C++ core is in capnmm._capnmm.
 """
 
 from ._capnmm import (
@@ -26,7 +27,21 @@ from ._capnmm import (
 )
 from .bodies import Polygon, rectangle, regularPolygon
 from .capillary import CapillaryEngine, solve_capillary
+from .mechanics import (
+    AabbCollider,
+    ForceResetter,
+    Grain,
+    GrainMat,
+    Ig2_Polygon_Polygon_VertexEdgeGeom,
+    InteractionLoop,
+    Ip2_GrainMat_GrainMat_ContactPhys,
+    Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty,
+    NmmIntegrator,
+    PyRunner,
+    VtkRecorder,
+)
 from .scene import BodyContainer, Scene
+from . import plot
 
 O = Scene()
 """The default scene (YADE's Omega)."""
@@ -35,5 +50,8 @@ __all__ = [
     "O", "Scene", "BodyContainer", "Polygon", "regularPolygon", "rectangle", "CapillaryEngine",
     "solve_capillary", "ConvexPolygon", "CapillaryBody", "CapillaryOptions", "CapillarySolver",
     "CapillaryResult", "BodyCapillaryResult", "MeniscusResult", "WaterPolygon", "Aabb",
-    "intersectionArea", "signedArea", "__version__",
+    "intersectionArea", "signedArea", "__version__", "GrainMat", "Grain", "ForceResetter",
+    "AabbCollider", "InteractionLoop", "Ig2_Polygon_Polygon_VertexEdgeGeom",
+    "Ip2_GrainMat_GrainMat_ContactPhys", "Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty",
+    "NmmIntegrator", "PyRunner", "VtkRecorder", "plot",
 ]

@@ -1,30 +1,36 @@
-"""A minimal YADE-like scene: ``O.bodies``, ``O.engines``, ``O.run(n)``, ``O.reset()``."""
+"""A YADE-like scene: ``O.bodies``, ``O.engines``, ``O.run(n)``, ``O.reset()``.
 
-from .bodies import Polygon
+The steps run in the C++ core (capnmm._capnmm.Scene); Python engines (callables taking the
+scene, or objects with ``step(scene)``, such as CapillaryEngine) run in their place in the list.
+"""
+
+import sys
+import time as _time
+
+from . import _capnmm
+from . import _checks
 
 
 class BodyContainer:
     """List-like container of bodies; ``append`` returns the new id (its index)."""
 
-    def __init__(self):
+    def __init__(self, core):
+        self._core = core
         self._bodies = []
 
     def append(self, body):
         """Adds a body (or a list of bodies) and returns its id (or the list of ids)."""
         if isinstance(body, (list, tuple)):
             return [self.append(b) for b in body]
-        if not isinstance(body, Polygon):
-            raise TypeError(f"O.bodies.append: expected a Polygon (got {type(body).__name__})")
+        core = getattr(body, "_core", None)
+        if not isinstance(core, _capnmm.Body):
+            raise TypeError(
+                f"O.bodies.append: expected a Polygon or a Grain (got {type(body).__name__})")
         if any(b is body for b in self._bodies):
             raise ValueError(f"O.bodies.append: body is already in O.bodies (id={body.id})")
-        body.id = len(self._bodies)
+        self._core.addBody(core)
         self._bodies.append(body)
         return body.id
-
-    def clear(self):
-        for b in self._bodies:
-            b.id = None
-        self._bodies = []
 
     def __len__(self):
         return len(self._bodies)
@@ -39,18 +45,35 @@ class BodyContainer:
         return f"<BodyContainer with {len(self._bodies)} bodies>"
 
 
+def _as_core_engine(engine, scene):
+    """The C++ engine itself, or a CallbackEngine running a Python engine in its place."""
+    if isinstance(engine, _capnmm.Engine):
+        return engine
+    run = engine.step if callable(getattr(engine, "step", None)) else engine
+
+    def call():
+        if not getattr(engine, "dead", False):
+            run(scene)
+
+    wrapper = _capnmm.CallbackEngine()
+    wrapper.setCommand(call)
+    return wrapper
+
+
 class Scene:
-    """Omega-like scene. Engines are callables ``engine(scene)`` or objects with ``step(scene)``;
-    an engine with ``dead = True`` is skipped. ``O.run`` is synchronous."""
+    """Omega-like scene. ``O.run`` is synchronous; ``O.iter``, ``O.time``, ``O.dt`` come from
+    the core. ``O.dt`` is automatic (timeStepSafety * critical step) unless set; setting a step
+    above the critical one is an error."""
 
     def __init__(self):
+        self._core = _capnmm.Scene()
         self.reset()
 
     def reset(self):
-        """Removes all bodies and engines and sets the iteration counter to 0."""
-        self.bodies = BodyContainer()
-        self.engines = []
-        self.iter = 0
+        """Removes all bodies and engines and sets the clock to 0."""
+        self._core.clear()
+        self.bodies = BodyContainer(self._core)
+        self._engines = []
 
     @property
     def engines(self):
@@ -60,26 +83,79 @@ class Scene:
     def engines(self, engines):
         engines = list(engines)
         for i, e in enumerate(engines):
-            if not (callable(e) or callable(getattr(e, "step", None))):
+            if not (isinstance(e, _capnmm.Engine) or callable(e)
+                    or callable(getattr(e, "step", None))):
                 raise ValueError(
-                    f"O.engines[{i}]: must be callable as engine(scene) or have step(scene) "
-                    f"(got {type(e).__name__})"
-                )
+                    f"O.engines[{i}]: must be an engine, callable as engine(scene) or have "
+                    f"step(scene) (got {type(e).__name__})")
         self._engines = engines
 
-    def run(self, n=1, wait=True):
-        """Runs every engine n times, in order (`wait` is accepted for YADE compatibility)."""
+    iter = property(lambda self: self._core.iter, doc="steps done")
+    time = property(lambda self: self._core.time, doc="simulated time [s]")
+    unbalancedForce = property(lambda self: self._core.unbalancedForce,
+                               doc="mean net force of free DOF carriers / mean contact force")
+    energy = property(lambda self: self._core.energy, doc="energy terms [J/m] (trackEnergy)")
+    contacts = property(lambda self: self._core.contacts, doc="this step's contacts")
+
+    @property
+    def dt(self):
+        """Time step [s]."""
+        return self._core.dt
+
+    @dt.setter
+    def dt(self, value):
+        v = _checks.number("dt", value)
+        self._core.engines = [_as_core_engine(e, self) for e in self._engines]
+        self._core.dt = v
+
+    def criticalTimeStep(self):
+        """Stable step bound of the present bodies and engines [s] (inf if nothing moves)."""
+        self._core.engines = [_as_core_engine(e, self) for e in self._engines]
+        return self._core.criticalTimeStep()
+
+    def densityScaling(self, dt):
+        """Raises the grains' inertia (not their weight) so that dt is stable, and fixes O.dt."""
+        self._core.engines = [_as_core_engine(e, self) for e in self._engines]
+        self._core.scaleDensityForTimeStep(_checks.positive("dt", dt))
+
+    @property
+    def gravity(self):
+        """Gravitational acceleration (gx, gy) [m/s^2]."""
+        return self._core.gravity
+
+    @gravity.setter
+    def gravity(self, value):
+        self._core.gravity = value
+
+    @property
+    def trackEnergy(self):
+        return self._core.trackEnergy
+
+    @trackEnergy.setter
+    def trackEnergy(self, value):
+        self._core.trackEnergy = _checks.flag("trackEnergy", value)
+
+    def run(self, n=1, wait=True, progress=0):
+        """Runs every engine n times, in order (`wait` is accepted for YADE compatibility).
+        progress > 0 prints step, time, unbalanced force and ETA every `progress` steps."""
         if isinstance(n, bool) or not isinstance(n, int) or n < 0:
             raise ValueError(f"n: must be an integer >= 0 (got {n!r})")
-        for _ in range(n):
-            for e in list(self._engines):
-                if getattr(e, "dead", False):
-                    continue
-                if callable(getattr(e, "step", None)):
-                    e.step(self)
-                else:
-                    e(self)
-            self.iter += 1
+        if isinstance(progress, bool) or not isinstance(progress, int) or progress < 0:
+            raise ValueError(f"progress: must be an integer >= 0 (got {progress!r})")
+        self._core.engines = [_as_core_engine(e, self) for e in self._engines]
+        if not progress:
+            self._core.run(n)
+            return
+        start, done = _time.monotonic(), 0
+        while done < n:
+            chunk = min(progress, n - done)
+            self._core.run(chunk)
+            done += chunk
+            elapsed = _time.monotonic() - start
+            eta = elapsed / done * (n - done)
+            print(f"step {self.iter} ({done}/{n}), t = {self.time:.6g} s, "
+                  f"unbalanced = {self.unbalancedForce:.3g}, ETA {eta:.1f} s",
+                  file=sys.stderr, flush=True)
 
     def step(self):
         """One iteration: ``O.run(1)``."""
