@@ -135,6 +135,14 @@ class Scene:
     def trackEnergy(self, value):
         self._core.trackEnergy = _checks.flag("trackEnergy", value)
 
+    def coverCounts(self):
+        """NMM cover sizes: {'patches', 'elements'} in total and 'perBody' (id -> (patches,
+        elements)) for the deformable grains."""
+        per = {b.id: (b.patchCount, b.elementCount) for b in self.bodies
+               if b._core.isDeformable}
+        return {"patches": sum(p for p, _ in per.values()),
+                "elements": sum(e for _, e in per.values()), "perBody": per}
+
     def run(self, n=1, wait=True, progress=0):
         """Runs every engine n times, in order (`wait` is accepted for YADE compatibility).
         progress > 0 prints step, time, unbalanced force and ETA every `progress` steps."""

@@ -185,3 +185,25 @@ def test_time_step_above_the_critical_one_is_rejected():
         O.dt = 2 * critical
     O.densityScaling(2 * critical)
     assert O.dt == 2 * critical and O.bodies[0].massScale > 1
+
+
+def test_loading_plate_under_300_kPa_compresses_the_grain_to_that_stress():
+    # Stiff grains (strain 3e-5), so that the small-strain stress measures agree to 1e-4.
+    p = 300e3
+    stiff = GrainMat(young=1e10, poisson=0.25, density=2650)
+    O.bodies.append(rectangle((-A, -A), (2 * A, 0), wall=True, material=stiff))
+    plate = rectangle((0, A), (A, 1.2 * A), wall=True, material=stiff, blockedDOFs="xZ")
+    plate.appliedForce = (0, -p * A)       # pressure times the plate's width, per unit thickness
+    O.bodies.append(plate)
+    grain = Grain(square(0, 0), material=stiff, spacing=A / 4)
+    O.bodies.append(grain)
+    O.engines = engines(damping=0.3)
+    O.run(5000)
+    while O.iter < 300000 and not O.unbalancedForce < 1e-8:
+        O.run(1000)
+    sxx, syy, sxy = grain.meanStress
+    assert syy == pytest.approx(-p, rel=1e-3)
+    assert abs(sxx) < 1e-3 * p and abs(sxy) < 1e-3 * p
+    assert plate.force[1] == pytest.approx(p * A, rel=1e-3)   # the grain holds the plate up
+    counts = O.coverCounts()
+    assert counts["patches"] == grain.patchCount and counts["elements"] == grain.elementCount
