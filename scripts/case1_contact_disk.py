@@ -50,10 +50,8 @@ figures area_vs_radius.png, swcc.png and water_distribution.png into the output 
 import argparse
 import json
 import math
-import os
 import pathlib
 import sys
-import tempfile
 import time
 
 import numpy as np
@@ -62,6 +60,7 @@ HERE = pathlib.Path(__file__).resolve().parent
 REPO = HERE.parent
 sys.path.insert(0, str(HERE))
 import case1_reference as ref  # noqa: E402  (scripts/case1_reference.py)
+from script_support import atomic_write, import_capnmm  # noqa: E402
 
 DEG = math.pi / 180.0
 
@@ -81,36 +80,6 @@ def parse_args(argv=None):
     return p.parse_args(argv)
 
 
-def import_capnmm():
-    """capnmm from PYTHONPATH, else from <repo>/build/python."""
-    try:
-        import capnmm
-    except ImportError:
-        sys.path.insert(0, str(REPO / "build" / "python"))
-        try:
-            import capnmm
-        except ImportError as e:
-            sys.exit(f"case1_contact_disk: cannot import capnmm ({e}); build first "
-                     "(cmake -S . -B build && cmake --build build) and set PYTHONPATH=build/python")
-    return capnmm
-
-
-def atomic_write(path, write):
-    """Writes through write(file_object) into a temporary file next to `path`, then renames it."""
-    path = pathlib.Path(path)
-    fd, tmp = tempfile.mkstemp(prefix="." + path.name + ".", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            write(f)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp creates 0600
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
-
-
 def to_json(x):
     """numpy scalars to Python, non-finite numbers to null."""
     if isinstance(x, dict):
@@ -128,7 +97,7 @@ def to_json(x):
 
 def main(argv=None):
     args = parse_args(argv)
-    capnmm = import_capnmm()
+    capnmm = import_capnmm("case1_contact_disk")
     t_start = time.perf_counter()
     out = args.out
     out.mkdir(parents=True, exist_ok=True)

@@ -33,14 +33,12 @@ contact forces as lines between grain centres), results.json, vtk/*.vtu and *.pv
 import argparse
 import json
 import math
-import os
 import pathlib
 import sys
-import tempfile
 
 import numpy as np
 
-REPO = pathlib.Path(__file__).resolve().parents[1]
+from script_support import REPO, atomic_write, import_capnmm, save_png
 SIZE = 1e-3       # mean grain diameter [m]
 GRAVITY = 9.81    # [m/s^2]
 
@@ -52,33 +50,6 @@ def parse_args(argv=None):
                    metavar="DIR", help="output folder (default: %(default)s)")
     p.add_argument("--seed", type=int, default=1, help="random seed (default: %(default)s)")
     return p.parse_args(argv)
-
-
-def import_capnmm():
-    """capnmm from PYTHONPATH, else from <repo>/build/python."""
-    try:
-        import capnmm
-    except ImportError:
-        sys.path.insert(0, str(REPO / "build" / "python"))
-        try:
-            import capnmm
-        except ImportError as e:
-            sys.exit(f"nmm_settling: cannot import capnmm ({e}); build first "
-                     "(cmake -S . -B build && cmake --build build) and set PYTHONPATH=build/python")
-    return capnmm
-
-
-def atomic_write(path, data):
-    """Writes bytes to a temporary file next to `path`, then renames it over `path`."""
-    path = pathlib.Path(path)
-    fd, tmp = tempfile.mkstemp(prefix="." + path.name + ".", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
 
 
 def random_grain(rng, centre, diameter):
@@ -94,7 +65,7 @@ def random_grain(rng, centre, diameter):
 
 def main(argv=None):
     args = parse_args(argv)
-    capnmm = import_capnmm()
+    import_capnmm("nmm_settling")
     from capnmm import (O, AabbCollider, ForceResetter, Grain, GrainMat,
                         Ig2_Polygon_Polygon_VertexEdgeGeom, InteractionLoop,
                         Ip2_GrainMat_GrainMat_ContactPhys,
@@ -175,7 +146,7 @@ def main(argv=None):
     ax[1].axhline(1, color="k", ls=":")
     ax[1].set(xlabel="step", ylabel="floor reaction / weight", ylim=(0, 2))
     fig.tight_layout()
-    save_figure(fig, out / "history.png")
+    save_png(fig, out / "history.png")
 
     fig, ax = plt.subplots(figsize=(6, 5))
     stresses = np.array([g.meanStress[1] for g in grains])
@@ -196,13 +167,14 @@ def main(argv=None):
     ax.set_title(f"{len(grains)} NMM grains at rest (red: contact forces)")
     fig.colorbar(matplotlib.cm.ScalarMappable(norm, cmap), ax=ax,
                  label="mean vertical stress [Pa]")
-    save_figure(fig, out / "packing.png")
+    save_png(fig, out / "packing.png")
 
     results = dict(grains=len(grains), patches=counts["patches"], elements=counts["elements"],
                    steps=O.iter, time=O.time, dt=O.dt, unbalanced=O.unbalancedForce,
                    contacts=len(forces), weight=weight, floorReaction=reaction,
                    reactionOverWeight=ratio)
-    atomic_write(out / "results.json", (json.dumps(results, indent=2) + "\n").encode())
+    text = (json.dumps(results, indent=2) + "\n").encode()
+    atomic_write(out / "results.json", lambda f: f.write(text))
     print(f"nmm_settling: {O.iter} steps ({O.time:.4f} s), unbalanced {O.unbalancedForce:.2e}, "
           f"{len(forces)} contacts, floor reaction / weight - 1 = {ratio - 1:+.2e}")
     if O.unbalancedForce >= 1e-3 or abs(ratio - 1) > 5e-3:
@@ -211,16 +183,6 @@ def main(argv=None):
         return 1
     print("nmm_settling: check ok (floor reaction = weight within 0.5 %)")
     return 0
-
-
-def save_figure(fig, path):
-    """PNG written atomically."""
-    import io
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=120)
-    atomic_write(path, buf.getvalue())
-    import matplotlib.pyplot as plt
-    plt.close(fig)
 
 
 if __name__ == "__main__":

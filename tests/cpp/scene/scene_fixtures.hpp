@@ -50,28 +50,23 @@ inline std::shared_ptr<NmmIntegrator> standardEngines(Scene& scene, Real reach) 
   return integrator;
 }
 
-/// Mass-weighted mean patch displacement of a grain (the centroid displacement) [m].
-inline Vec2 centroidDisplacement(const Body& b) {
-  const GrainState& s = b.grain().state;
+/// Mass-weighted mean of a grain's patch vectors (2 DOFs per patch) [units of dofs].
+inline Vec2 massMean(const GrainState& s, const Eigen::VectorXd& dofs) {
   Vec2 sum{0, 0};
   Real m = 0;
-  for (Eigen::Index k = 0; k < s.u.size(); k += 2) {
-    sum += s.mass[k] * Vec2(s.u[k], s.u[k + 1]);
+  for (Eigen::Index k = 0; k < dofs.size(); k += 2) {
+    sum += s.mass[k] * Vec2(dofs[k], dofs[k + 1]);
     m += s.mass[k];
   }
   return sum / m;
 }
 
-/// Mass-weighted mean patch velocity of a grain [m/s].
-inline Vec2 centroidVelocity(const Body& b) {
-  const GrainState& s = b.grain().state;
-  Vec2 sum{0, 0};
-  Real m = 0;
-  for (Eigen::Index k = 0; k < s.v.size(); k += 2) {
-    sum += s.mass[k] * Vec2(s.v[k], s.v[k + 1]);
-    m += s.mass[k];
-  }
-  return sum / m;
+/// The centroid displacement of a grain [m].
+inline Vec2 centroidDisplacement(const Body& b) {
+  return massMean(b.grain().state, b.grain().state.u);
 }
+
+/// The centroid velocity of a grain [m/s].
+inline Vec2 centroidVelocity(const Body& b) { return massMean(b.grain().state, b.grain().state.v); }
 
 }  // namespace capnmm::testing
