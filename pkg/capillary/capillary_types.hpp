@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry/convex_polygon.hpp"
@@ -45,6 +46,9 @@ struct BodyCapillaryResult {
   Vec2 force{0, 0};         ///< forceSuction + forceTension [N/m]
   Real torque = 0;          ///< about the body centroid, anticlockwise positive [N m/m]
   int nContactLines = 0;    ///< contact lines (meniscus ends) on this body
+  /// The wetted stretches as straight pieces (from, to) of the body's edges, anticlockwise [m];
+  /// suction acts on each along the edge's outward normal.
+  std::vector<std::pair<Vec2, Vec2>> wettedPieces;
 };
 
 /// What a capillary solve returns.

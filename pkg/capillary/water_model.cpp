@@ -645,6 +645,7 @@ void WaterModel::addForces(const Distribution& d, Real radius, CapillaryResult& 
       r.wettedLength += len;
       walks_[b].forPiecesCcw(s, len, [&](std::size_t e, const Vec2& p, const Vec2& q) {
         const Vec2 f = sm * (q - p).norm() * shape.normal(e);
+        r.wettedPieces.emplace_back(p, q);
         r.forceSuction += f;
         r.torque += cross(0.5 * (p + q) - shape.centroid(), f);
       });

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+#include "scene/CapillaryEngine.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/errors.hpp"
+#include "scene/scene.hpp"
+
+namespace capnmm {
+
+void CapillaryEngine::validate() const {
+  if (!(suction >= 0) || !(waterArea >= 0) || !std::isfinite(suction) ||
+      !std::isfinite(waterArea) || (suction > 0) == (waterArea > 0))
+    throw inputError("suction, water_area: exactly one must be > 0 (got suction ", suction,
+                     " Pa, water_area ", waterArea, " m^2)");
+  if (updatePeriod < 1) throw inputError("update_period: must be >= 1 (got ", updatePeriod, ")");
+}
+
+std::vector<BoundaryLoad> CapillaryEngine::loadsOf(const CapillaryResult& r, const Scene& scene,
+                                                   Real ts) {
+  std::vector<BoundaryLoad> loads;
+  for (std::size_t b = 0; b < r.bodies.size(); ++b) {
+    const Body& body = *scene.bodies()[b];
+    const Vec2 centre = 0.5 * (body.bound().lo + body.bound().hi);
+    for (const auto& [p, q] : r.bodies[b].wettedPieces) {
+      // Outward normal of an anticlockwise piece: its direction turned clockwise.
+      const Vec2 d = q - p;
+      Vec2 n = perpRight(d).normalized();
+      if (n.dot(0.5 * (p + q) - centre) < 0) n = -n;
+      loads.push_back(boundaryLoadAt(body, 0.5 * (p + q), r.suction * d.norm() * n));
+    }
+  }
+  for (const MeniscusResult& m : r.menisci) {
+    // Tension pulls each contact line along the meniscus, into it (as the solver's forces).
+    const Vec2 f1 = ts * perpRight(m.point1 - m.centre) / r.radius;
+    const Vec2 f2 = ts * perpLeft(m.point2 - m.centre) / r.radius;
+    loads.push_back(boundaryLoadAt(scene.body(m.body1), m.point1, f1));
+    loads.push_back(boundaryLoadAt(scene.body(m.body2), m.point2, f2));
+  }
+  return loads;
+}
+
+void CapillaryEngine::update(const Scene& scene) {
+  std::vector<CapillaryBody> bodies;
+  bodies.reserve(scene.bodies().size());
+  for (const auto& b : scene.bodies())
+    bodies.push_back({ConvexPolygon(b->current(), "bodies[" + std::to_string(b->id) + "]"),
+                      b->contactAngle, b->wall});
+  const CapillarySolver solver(std::move(bodies), options);
+  std::optional<Real> guess;
+  if (result_) guess = result_->radius;
+  result_ = suction > 0 ? solver.solveSuction(suction) : solver.solveWaterArea(waterArea, guess);
+  if (suction > 0 && conserveWater) waterArea = result_->waterArea, suction = 0;
+  loads_ = loadsOf(*result_, scene, options.surfaceTension);
+  lastUpdate_ = scene.iter;
+  ++updates_;
+}
+
+void CapillaryEngine::action(Scene& scene) {
+  validate();
+  if (!result_ || scene.iter - lastUpdate_ >= updatePeriod) update(scene);
+  for (const BoundaryLoad& l : loads_) applyBoundaryLoad(l, scene.body(l.body));
+}
+
+}  // namespace capnmm

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+// CapillaryEngine.hpp: CapillaryEngine, the capillary water on the current bodies and its
+// forces on them: the soil-water coupling step of the engine list. 2D, per unit thickness, SI.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "capillary/capillary_solver.hpp"
+#include "scene/boundary_load.hpp"
+#include "scene/engine.hpp"
+
+namespace capnmm {
+
+/// CapillaryEngine: every updatePeriod steps it solves the water distribution on the current
+/// (deformed, moved) boundaries, suction-controlled or holding a water area (warm-started from
+/// the last r), and turns suction Sm on every wetted piece (a point force Sm * length along the
+/// outward normal at the piece's midpoint: on a straight edge this is the consistent nodal force
+/// of the uniform load) and the surface tension Ts at every contact line (along the meniscus)
+/// into BoundaryLoads; every step it adds the last loads to the bodies. Put it after the
+/// InteractionLoop, before the integrator.
+class CapillaryEngine : public Engine {
+ public:
+  void action(Scene& scene) override;
+  std::string className() const override { return "CapillaryEngine"; }
+
+  CapillaryOptions options;    ///< surface tension, pore area, domain, tolerances
+  Real suction = 0;            ///< Sm [Pa] > 0 for suction control, else 0
+  Real waterArea = 0;          ///< water area to hold [m^2] > 0 for volume control, else 0
+  bool conserveWater = false;  ///< with suction: from the first solve on, hold its water area
+  long updatePeriod = 1;       ///< steps between water updates, >= 1 [-]
+
+  /// The last solve, if any.
+  const std::optional<CapillaryResult>& result() const { return result_; }
+  /// The loads applied each step (from the last solve).
+  const std::vector<BoundaryLoad>& loads() const { return loads_; }
+  long updates() const { return updates_; }  ///< solves so far
+
+  /// The loads of a solve on the scene's current bodies.
+  static std::vector<BoundaryLoad> loadsOf(const CapillaryResult& result, const Scene& scene,
+                                           Real surfaceTension);
+
+ private:
+  void validate() const;
+  void update(const Scene& scene);
+
+  std::optional<CapillaryResult> result_;
+  std::vector<BoundaryLoad> loads_;
+  long lastUpdate_ = 0, updates_ = 0;
+};
+
+}  // namespace capnmm
