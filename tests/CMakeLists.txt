@@ -29,3 +29,7 @@ add_executable(capnmm_bench_capillary ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_ca
 target_link_libraries(capnmm_bench_capillary PRIVATE capnmm_capillary)
 target_include_directories(capnmm_bench_capillary PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)
 set_target_properties(capnmm_bench_capillary PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CAPNMM_BIN_DIR})
+
+add_executable(capnmm_bench_nmm ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_nmm.cpp)
+target_link_libraries(capnmm_bench_nmm PRIVATE capnmm_scene)
+set_target_properties(capnmm_bench_nmm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CAPNMM_BIN_DIR})

@@ -14,27 +14,29 @@ namespace {
 std::size_t next(std::size_t i, std::size_t n) { return (i + 1) % n; }
 std::size_t prev(std::size_t i, std::size_t n) { return (i + n - 1) % n; }
 
-Vec2 edgeNormal(const std::vector<Vec2>& v, std::size_t j) {
-  return perpRight(v[next(j, v.size())] - v[j]).normalized();
+// Squared distance from p to segment [a, b] [m^2].
+Real segmentDistance2(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 e = b - a;
+  const Real t = std::clamp((p - a).dot(e) / e.squaredNorm(), Real(0), Real(1));
+  return (a + t * e - p).squaredNorm();
 }
 
 // Distance from p to segment [a, b] [m].
 Real segmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 e = b - a;
-  const Real t = std::clamp((p - a).dot(e) / e.squaredNorm(), Real(0), Real(1));
-  return (a + t * e - p).norm();
+  return std::sqrt(segmentDistance2(p, a, b));
 }
 
-// Signed distance of p to the convex ring v: negative inside, Euclidean outside [m].
-Real signedDistance(const std::vector<Vec2>& v, const Vec2& p) {
+// Signed distance of p to the convex ring v with edge normals n: negative inside, Euclidean
+// outside [m].
+Real signedDistance(const std::vector<Vec2>& v, const Vec2* n, const Vec2& p) {
   Real maxPlane = -std::numeric_limits<Real>::infinity();
-  for (std::size_t j = 0; j < v.size(); ++j)
-    maxPlane = std::max(maxPlane, edgeNormal(v, j).dot(p - v[j]));
+  for (std::size_t j = 0; j < v.size(); ++j) maxPlane = std::max(maxPlane, n[j].dot(p - v[j]));
   if (maxPlane <= 0) return maxPlane;
-  Real d = std::numeric_limits<Real>::infinity();
+  // The smallest distance is the root of the smallest square (sqrt rounds monotonically).
+  Real d2 = std::numeric_limits<Real>::infinity();
   for (std::size_t j = 0; j < v.size(); ++j)
-    d = std::min(d, segmentDistance(p, v[j], v[next(j, v.size())]));
-  return d;
+    d2 = std::min(d2, segmentDistance2(p, v[j], v[next(j, v.size())]));
+  return std::sqrt(d2);
 }
 
 // Length of the overlap of segment [p0, p1] projected on edge j of q [m].
@@ -48,20 +50,44 @@ struct Candidate {
   int nearVertex = -1;  // edge-body vertex next to the foot (angle-angle), else -1
 };
 
-// Contacts of p's vertices against q's edges, appended to out.
-void vertexPass(const Ig2_Polygon_Polygon_VertexEdgeGeom& ig, const std::vector<Vec2>& p, int bodyP,
-                const std::vector<Vec2>& q, int bodyQ, std::vector<Candidate>& out) {
+// Per-thread scratch of one polygon pair, reused so that a call allocates nothing once warm.
+struct Scratch {
+  std::vector<Candidate> candidates;
+  std::vector<char> keep;
+};
+
+// The edge normals of ring v, into n.
+void edgeNormals(const std::vector<Vec2>& v, std::vector<Vec2>& n) {
+  n.resize(v.size());
+  for (std::size_t j = 0; j < v.size(); ++j)
+    n[j] = Ig2_Polygon_Polygon_VertexEdgeGeom::edgeNormal(v, j);
+}
+
+// Contacts of p's vertices against q's edges (normalsP, normalsQ: their edge normals), appended
+// to out. A vertex farther than reach from q's bounding box along an axis is skipped without the
+// signed distance, which is at least as large (q's edges lie in the box; a deformed q need not be
+// exactly convex, so no edge-line bound is used); the margin of 1e-6 of q's size is far above
+// round-off.
+void vertexPass(const Ig2_Polygon_Polygon_VertexEdgeGeom& ig, Real cosTol,
+                const std::vector<Vec2>& p, const Vec2* normalsP, int bodyP,
+                const std::vector<Vec2>& q, const Vec2* normalsQ, int bodyQ,
+                std::vector<Candidate>& out) {
   const std::size_t np = p.size(), nq = q.size();
-  const Real cosTol = std::cos(ig.parallelTolerance);
+  Aabb box{q[0], q[0]};
+  for (const Vec2& v : q) box.include(v);
+  const Real far = ig.reach + 1e-6 * (box.hi - box.lo).maxCoeff();
   for (std::size_t i = 0; i < np; ++i) {
     const Vec2& x = p[i];
-    if (signedDistance(q, x) > ig.reach) continue;
-    const Vec2 nPrev = edgeNormal(p, prev(i, np)), nNext = edgeNormal(p, i);
+    const Vec2 outside = (box.lo - x).cwiseMax(x - box.hi);
+    if (outside.maxCoeff() > far) continue;
+    if (signedDistance(q, normalsQ, x) > ig.reach) continue;
+    const Vec2& nPrev = normalsP[prev(i, np)];
+    const Vec2& nNext = normalsP[i];
     const Vec2 bisector = nPrev + nNext;
     int best = -1;
     Real bestDist = std::numeric_limits<Real>::infinity();
     for (std::size_t j = 0; j < nq; ++j) {
-      if (edgeNormal(q, j).dot(bisector) >= 0) continue;
+      if (normalsQ[j].dot(bisector) >= 0) continue;
       const Real d = segmentDistance(x, q[j], q[next(j, nq)]);
       if (d < bestDist) bestDist = d, best = static_cast<int>(j);
     }
@@ -100,6 +126,10 @@ void vertexPass(const Ig2_Polygon_Polygon_VertexEdgeGeom& ig, const std::vector<
 
 }  // namespace
 
+Vec2 Ig2_Polygon_Polygon_VertexEdgeGeom::edgeNormal(const std::vector<Vec2>& v, std::size_t j) {
+  return perpRight(v[next(j, v.size())] - v[j]).normalized();
+}
+
 void Ig2_Polygon_Polygon_VertexEdgeGeom::validate() const {
   if (!(reach >= 0) || !std::isfinite(reach))
     throw inputError("reach: must be a finite number >= 0 (got ", reach, " m)");
@@ -111,28 +141,48 @@ void Ig2_Polygon_Polygon_VertexEdgeGeom::validate() const {
 
 std::vector<VertexEdgeGeom> Ig2_Polygon_Polygon_VertexEdgeGeom::operator()(
     const std::vector<Vec2>& a, int bodyA, const std::vector<Vec2>& b, int bodyB) const {
+  std::vector<VertexEdgeGeom> out;
+  append(a, bodyA, b, bodyB, out);
+  return out;
+}
+
+void Ig2_Polygon_Polygon_VertexEdgeGeom::append(const std::vector<Vec2>& a, int bodyA,
+                                                const std::vector<Vec2>& b, int bodyB,
+                                                std::vector<VertexEdgeGeom>& out) const {
+  thread_local std::vector<Vec2> normalsA, normalsB;
+  edgeNormals(a, normalsA);
+  edgeNormals(b, normalsB);
+  append(a, normalsA.data(), bodyA, b, normalsB.data(), bodyB, out);
+}
+
+void Ig2_Polygon_Polygon_VertexEdgeGeom::append(const std::vector<Vec2>& a, const Vec2* normalsA,
+                                                int bodyA, const std::vector<Vec2>& b,
+                                                const Vec2* normalsB, int bodyB,
+                                                std::vector<VertexEdgeGeom>& out) const {
   validate();
   if (a.size() < 3) throw inputError("polygon_a: needs at least 3 vertices (got ", a.size(), ")");
   if (b.size() < 3) throw inputError("polygon_b: needs at least 3 vertices (got ", b.size(), ")");
-  std::vector<Candidate> c;
-  vertexPass(*this, a, bodyA, b, bodyB, c);
+  thread_local Scratch scratch;
+  const Real cosTol = std::cos(parallelTolerance);
+  std::vector<Candidate>& c = scratch.candidates;
+  c.clear();
+  vertexPass(*this, cosTol, a, normalsA, bodyA, b, normalsB, bodyB, c);
   const std::size_t nA = c.size();
-  vertexPass(*this, b, bodyB, a, bodyA, c);
+  vertexPass(*this, cosTol, b, normalsB, bodyB, a, normalsA, bodyA, c);
   // Mutual corners: vertex i of A next to vertex k of B and vertex k of B next to vertex i of A.
-  std::vector<bool> keep(c.size(), true);
+  std::vector<char>& keep = scratch.keep;
+  keep.assign(c.size(), 1);
   for (std::size_t u = 0; u < nA; ++u)
     for (std::size_t v = nA; v < c.size(); ++v) {
       if (c[u].nearVertex != c[v].geom.vertexIndex || c[v].nearVertex != c[u].geom.vertexIndex)
         continue;
       if (c[v].geom.gap > c[u].geom.gap)
-        keep[u] = false;
+        keep[u] = 0;
       else
-        keep[v] = false;
+        keep[v] = 0;
     }
-  std::vector<VertexEdgeGeom> out;
   for (std::size_t u = 0; u < c.size(); ++u)
     if (keep[u]) out.push_back(c[u].geom);
-  return out;
 }
 
 }  // namespace capnmm

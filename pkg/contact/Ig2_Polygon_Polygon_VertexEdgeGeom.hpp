@@ -38,6 +38,17 @@ class Ig2_Polygon_Polygon_VertexEdgeGeom {
                                          int bodyB) const {
     return (*this)(a.vertices(), bodyA, b.vertices(), bodyB);
   }
+  /// The contacts of operator(), appended to `out` (no allocation once `out` and this thread's
+  /// scratch have grown).
+  void append(const std::vector<Vec2>& a, int bodyA, const std::vector<Vec2>& b, int bodyB,
+              std::vector<VertexEdgeGeom>& out) const;
+  /// Same, given edgeNormal(a, j) and edgeNormal(b, j) for every edge j (e.g. computed once per
+  /// body and step when a body is in several pairs).
+  void append(const std::vector<Vec2>& a, const Vec2* normalsA, int bodyA,
+              const std::vector<Vec2>& b, const Vec2* normalsB, int bodyB,
+              std::vector<VertexEdgeGeom>& out) const;
+  /// Outward unit normal of edge j (vertex j to j+1) of the anticlockwise ring v.
+  static Vec2 edgeNormal(const std::vector<Vec2>& v, std::size_t j);
 };
 
 }  // namespace capnmm

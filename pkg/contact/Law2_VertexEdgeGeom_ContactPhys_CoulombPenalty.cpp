@@ -2,7 +2,6 @@
 #include "contact/Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty.hpp"
 
 #include <cmath>
-#include <set>
 
 #include "core/errors.hpp"
 
@@ -34,7 +33,8 @@ ContactForce Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty::apply(const VertexE
     return f;
   }
   auto [it, fresh] = history_.try_emplace(f.key);
-  ShearHistory& h = it->second;
+  it->second.pass = pass_;
+  ShearHistory& h = it->second.history;
   if (fresh) h.tangentialPosition = g.tangentialPosition;
   const Real ds = g.tangentialPosition - h.tangentialPosition;
   h.tangentialPosition = g.tangentialPosition;
@@ -70,22 +70,19 @@ std::vector<ContactForce> Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty::applyA
   if (phys.size() != geoms.size())
     throw inputError("phys: needs one entry per contact (got ", phys.size(), " for ", geoms.size(),
                      " contacts)");
-  std::set<ContactKey> seen;
   std::vector<ContactForce> out;
   out.reserve(geoms.size());
-  for (std::size_t k = 0; k < geoms.size(); ++k) {
-    out.push_back(apply(geoms[k], phys[k]));
-    seen.insert(ContactKey::of(geoms[k]));
-  }
+  ++pass_;  // apply() stamps the histories it keeps with it
+  for (std::size_t k = 0; k < geoms.size(); ++k) out.push_back(apply(geoms[k], phys[k]));
   for (auto it = history_.begin(); it != history_.end();)
-    it = seen.count(it->first) ? std::next(it) : history_.erase(it);
+    it = it->second.pass == pass_ ? std::next(it) : history_.erase(it);
   return out;
 }
 
 const ShearHistory* Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty::history(
     const ContactKey& key) const {
   auto it = history_.find(key);
-  return it == history_.end() ? nullptr : &it->second;
+  return it == history_.end() ? nullptr : &it->second.history;
 }
 
 }  // namespace capnmm

@@ -6,6 +6,7 @@
 
 #include <map>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "contact/contact_phys.hpp"
@@ -68,9 +69,26 @@ class Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty {
   std::size_t historySize() const { return history_.size(); }
   /// Slip work of all contacts since construction, closed or not [J/m].
   Real totalSlipWork() const { return slipWork_; }
+  /// Every closed contact's history (for checkpoints).
+  std::map<ContactKey, ShearHistory> histories() const {
+    std::map<ContactKey, ShearHistory> out;
+    for (const auto& [key, entry] : history_) out.emplace(key, entry.history);
+    return out;
+  }
+  /// Replaces the histories and the slip work (restoring a checkpoint).
+  void restore(const std::map<ContactKey, ShearHistory>& histories, Real slipWork) {
+    history_.clear();
+    for (const auto& [key, h] : histories) history_[key] = Entry{h, pass_};
+    slipWork_ = slipWork;
+  }
 
  private:
-  std::map<ContactKey, ShearHistory> history_;
+  struct Entry {
+    ShearHistory history;
+    unsigned long pass = 0;  // the applyAll call that last applied this contact
+  };
+  std::map<ContactKey, Entry> history_;
+  unsigned long pass_ = 0;  // applyAll calls so far
   Real slipWork_ = 0;
 };
 

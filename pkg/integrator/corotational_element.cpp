@@ -1,18 +1,24 @@
 // SPDX-License-Identifier: MIT
 #include "integrator/corotational_element.hpp"
 
+#include <array>
+
 namespace capnmm {
 
-Mat2 deformationGradient(const ManifoldElement& e, const ElementVector& ue) {
+namespace {
+
+// F = I + sum_k u_k g_k^T from the three weight gradients g.
+Mat2 gradientOf(const Vec2* g, const ElementVector& ue) {
   Mat2 F = Mat2::Identity();
-  for (int k = 0; k < 3; ++k) F += ue.segment<2>(2 * k) * e.weights().gradient(k).transpose();
+  for (int k = 0; k < 3; ++k) F += ue.segment<2>(2 * k) * g[k].transpose();
   return F;
 }
 
-CorotationalResponse corotationalResponse(const ManifoldElement& e, const ElasticMaterial& material,
-                                          const ElementVector& ue) {
+// corotationalResponse of an element of area `area` and weight gradients g.
+inline CorotationalResponse respond(const Vec2* g, Real area, const ElasticMaterial& material,
+                                    const ElementVector& ue) {
   CorotationalResponse r;
-  r.F = deformationGradient(e, ue);
+  r.F = gradientOf(g, ue);
   const PolarDecomposition pd = polarDecompose(r.F);
   r.rotation = pd.angle;
   // U - I = R^T (I + H) - I = (R^T - I) + R^T H, H = F - I: no absolute positions involved.
@@ -24,9 +30,30 @@ CorotationalResponse corotationalResponse(const ManifoldElement& e, const Elasti
   Mat2 sigma;
   sigma << r.stress[0], r.stress[2], r.stress[2], r.stress[1];
   const Mat2 P = pd.R * sigma;  // first Piola-Kirchhoff stress of this model [Pa]
-  for (int k = 0; k < 3; ++k) r.force.segment<2>(2 * k) = e.area() * P * e.weights().gradient(k);
-  r.energy = 0.5 * e.area() * r.stress.dot(r.strain);
+  for (int k = 0; k < 3; ++k) r.force.segment<2>(2 * k) = area * P * g[k];
+  r.energy = 0.5 * area * r.stress.dot(r.strain);
   return r;
+}
+
+// The three weight gradients of e.
+std::array<Vec2, 3> gradients(const ManifoldElement& e) {
+  return {e.weights().gradient(0), e.weights().gradient(1), e.weights().gradient(2)};
+}
+
+}  // namespace
+
+Mat2 deformationGradient(const ManifoldElement& e, const ElementVector& ue) {
+  return gradientOf(gradients(e).data(), ue);
+}
+
+CorotationalResponse corotationalResponse(const ManifoldElement& e, const ElasticMaterial& material,
+                                          const ElementVector& ue) {
+  return respond(gradients(e).data(), e.area(), material, ue);
+}
+
+ElementVector corotationalForce(const Vec2* gradients, Real area, const ElasticMaterial& material,
+                                const ElementVector& ue) {
+  return respond(gradients, area, material, ue).force;
 }
 
 Voigt stressInGlobalFrame(const CorotationalResponse& r) {

@@ -38,6 +38,11 @@ Mat2 deformationGradient(const ManifoldElement& e, const ElementVector& ue);
 CorotationalResponse corotationalResponse(const ManifoldElement& e, const ElasticMaterial& material,
                                           const ElementVector& ue);
 
+/// corotationalResponse(e, material, ue).force from e's three weight gradients and area alone
+/// (the same arithmetic), for callers that keep these per element.
+ElementVector corotationalForce(const Vec2* gradients, Real area, const ElasticMaterial& material,
+                                const ElementVector& ue);
+
 /// The stress in the current (global) frame, R sigma R^T, as Voigt (xx, yy, xy) [Pa].
 Voigt stressInGlobalFrame(const CorotationalResponse& r);
 

@@ -4,7 +4,8 @@
 #include <cmath>
 
 #include "core/errors.hpp"
-#include "integrator/corotational_forces.hpp"
+#include "cover/cover_assembly.hpp"
+#include "integrator/corotational_element.hpp"
 
 namespace capnmm {
 
@@ -14,13 +15,29 @@ CoverIntegrator::CoverIntegrator(const PhysicalCover& cover, const ElasticMateri
   if (!std::isfinite(dt_) || dt_ <= 0)
     throw inputError("time_step: dt must be a finite number > 0 (got ", dt_, " s)");
   validate(damping_);
+  elements_.reserve(cover_.elements().size());
+  for (const ManifoldElement& e : cover_.elements())
+    elements_.push_back(
+        {elementDofs(e),
+         {e.weights().gradient(0), e.weights().gradient(1), e.weights().gradient(2)},
+         e.area()});
 }
 
 void CoverIntegrator::updateForces(GrainState& state) const {
   if (state.u.size() != static_cast<Eigen::Index>(cover_.dofCount()))
     throw inputError("state: ", state.u.size(), " displacement DOFs for a cover with ",
                      cover_.dofCount());
-  state.force = state.externalForce - internalForce(cover_, material_, state.u);
+  // internalForce(cover_, material_, state.u), the same sums from the compact element data,
+  // gathered in state.force, then f_ext - f_int.
+  Eigen::VectorXd& f = state.force;
+  f.setZero(state.u.size());
+  for (const ElementData& e : elements_) {
+    ElementVector ue;
+    for (int i = 0; i < 6; ++i) ue[i] = state.u[e.dofs[i]];
+    const ElementVector fe = corotationalForce(e.gradients.data(), e.area, material_, ue);
+    for (int i = 0; i < 6; ++i) f[e.dofs[i]] += fe[i];
+  }
+  f = state.externalForce - f;
   state.forcesCurrent = true;
 }
 

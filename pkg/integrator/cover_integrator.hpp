@@ -15,7 +15,9 @@
 // state.dampingDissipation.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <vector>
 
 #include "cover/elastic_material.hpp"
 #include "cover/physical_cover.hpp"
@@ -51,10 +53,18 @@ class CoverIntegrator {
  private:
   void halfKick(GrainState& state, bool first) const;
 
+  /// What the internal force needs of one element, copied once out of the cover (compact).
+  struct ElementData {
+    std::array<Eigen::Index, 6> dofs;  ///< elementDofs
+    std::array<Vec2, 3> gradients;     ///< weight gradients [1/m]
+    Real area = 0;                     ///< [m^2]
+  };
+
   const PhysicalCover& cover_;
   const ElasticMaterial& material_;
   Real dt_;
   DampingParameters damping_;
+  std::vector<ElementData> elements_;
 };
 
 }  // namespace capnmm

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
-#include "geometry/aabb_grid.hpp"
+#include "geometry/aabb_pairs.hpp"
 #include "scene/scene.hpp"
 
 namespace capnmm {
@@ -23,8 +23,7 @@ void AabbCollider::action(Scene& scene) {
   auto& pairs = scene.interactions.potentialPairs;
   pairs.clear();
   if (boxes.size() < 2) return;
-  const AabbGrid grid(boxes, suggestedCellSize(boxes, 1e-12));
-  pairs = grid.overlappingPairs();
+  pairs = overlappingBoxPairs(boxes);
 }
 
 }  // namespace capnmm

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // AabbCollider.hpp: AabbCollider, the broad phase: pairs of bodies whose grown bounding boxes
-// overlap, found on a uniform grid (AabbGrid), never by testing all N^2 pairs.
+// overlap, found on a uniform grid, never by testing all N^2 pairs.
 #pragma once
 
 #include "scene/engine.hpp"

@@ -15,6 +15,12 @@ Real footParameter(const VertexEdgeGeom& g) {
   return g.edgeLength > 0 ? g.tangentialPosition / g.edgeLength : g.t;
 }
 
+// True if Ip2 gives the same ContactPhys for a and b (all its inputs are equal).
+bool sameMaterial(const GrainMat& a, const GrainMat& b) {
+  return a.youngModulus == b.youngModulus && a.frictionAngle == b.frictionAngle &&
+         a.cohesion == b.cohesion;
+}
+
 void addRigidForce(RigidState& s, const Vec2& point, const Vec2& force) {
   s.force += force;
   s.torque += cross(point - s.position, force);
@@ -58,19 +64,36 @@ void InteractionLoop::action(Scene& scene) {
   geom.validate();
   phys.validate();
   InteractionContainer& ic = scene.interactions;
+  // The edge normals of every body's boundary, once per step (flat, body i from first[i]).
+  const auto& bodies = scene.bodies();
+  std::vector<std::size_t> first(bodies.size() + 1, 0);
+  for (std::size_t i = 0; i < bodies.size(); ++i)
+    first[i + 1] = first[i] + bodies[i]->current().size();
+  std::vector<Vec2> normals(first.back());
+  for (std::size_t i = 0; i < bodies.size(); ++i)
+    for (std::size_t j = 0; j < bodies[i]->current().size(); ++j)
+      normals[first[i] + j] =
+          Ig2_Polygon_Polygon_VertexEdgeGeom::edgeNormal(bodies[i]->current(), j);
   ic.geoms.clear();
   for (const auto& [i, j] : ic.potentialPairs) {
     const Body& a = scene.body(i);
     const Body& b = scene.body(j);
     if (a.fixed() && b.fixed()) continue;
-    const auto c = geom(a.current(), i, b.current(), j);
-    ic.geoms.insert(ic.geoms.end(), c.begin(), c.end());
+    geom.append(a.current(), normals.data() + first[static_cast<std::size_t>(i)], i, b.current(),
+                normals.data() + first[static_cast<std::size_t>(j)], j, ic.geoms);
   }
   ic.phys.clear();
   ic.phys.reserve(ic.geoms.size());
-  for (const VertexEdgeGeom& g : ic.geoms)
-    ic.phys.push_back(
-        phys(scene.body(g.vertexBody).contactMaterial(), scene.body(g.edgeBody).contactMaterial()));
+  // Ip2 depends only on the two materials: reuse the last result while they are the same.
+  const GrainMat *lastV = nullptr, *lastE = nullptr;
+  ContactPhys last;
+  for (const VertexEdgeGeom& g : ic.geoms) {
+    const GrainMat& mv = scene.body(g.vertexBody).contactMaterial();
+    const GrainMat& me = scene.body(g.edgeBody).contactMaterial();
+    if (!lastV || !sameMaterial(mv, *lastV) || !sameMaterial(me, *lastE))
+      last = phys(mv, me), lastV = &mv, lastE = &me;
+    ic.phys.push_back(last);
+  }
   ic.forces = law.applyAll(ic.geoms, ic.phys);
   for (std::size_t k = 0; k < ic.geoms.size(); ++k)
     applyContactForce(ic.geoms[k], ic.forces[k], scene.body(ic.geoms[k].vertexBody),

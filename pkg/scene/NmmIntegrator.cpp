@@ -93,8 +93,11 @@ void NmmIntegrator::integrateGrain(Scene& scene, Body& body, std::size_t slot, R
     sl.integrator->endStep(s);  // v(n), f(n)
   else
     sl.integrator->updateForces(s);
+  // |f| as sqrt(fx^2 + fy^2), not std::hypot: several times cheaper, equal to round-off at
+  // force scales (no overflow below 1e154 N/m).
   for (Eigen::Index k = 0; k < s.u.size(); k += 2)
-    netForceSum_ += std::hypot(s.force[k], s.force[k + 1]), ++carriers_;
+    netForceSum_ += std::sqrt(s.force[k] * s.force[k] + s.force[k + 1] * s.force[k + 1]),
+        ++carriers_;
   if (scene.trackEnergy) {
     kinetic_ += kineticEnergy(s);
     elastic_ += elasticEnergy(g.cover, g.material, s.u);

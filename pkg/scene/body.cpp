@@ -102,8 +102,12 @@ const DeformableGrain& Body::grain() const {
 }
 
 void Body::updateBoundary() {
-  if (grain_) {
-    current_ = grain_->boundary.current(grain_->state.u);
+  if (grain_) {  // DeformedBoundary::current, written in place
+    const DeformedBoundary& boundary = grain_->boundary;
+    current_.resize(boundary.size());
+    for (std::size_t i = 0; i < current_.size(); ++i)
+      current_[i] =
+          boundary.reference()[i] + displacementAt(boundary.vertexWeights(i), grain_->state.u);
     return;
   }
   current_.resize(local_.size());
