@@ -8,10 +8,12 @@
 #include "integrator/corotational_forces.hpp"
 #include "scene/AabbCollider.hpp"
 #include "scene/CallbackEngine.hpp"
+#include "scene/CapillaryEngine.hpp"
 #include "scene/ForceResetter.hpp"
 #include "scene/InteractionLoop.hpp"
 #include "scene/NmmIntegrator.hpp"
 #include "scene/VtkRecorder.hpp"
+#include "scene/checkpoint.hpp"
 #include "scene/scene.hpp"
 
 namespace capnmm::python {
@@ -277,6 +279,20 @@ void bindEngines(py::module_& m) {
         // Called with no arguments (YADE's PyRunner); exceptions go back to O.run's caller.
         e.command = [f = std::move(f)](Scene&) { f(); };
       });
+  py::class_<CapillaryEngine, Engine, std::shared_ptr<CapillaryEngine>>(
+      m, "CapillaryEngine", "capillary water on the current bodies and its loads (C++ core)")
+      .def(py::init<>())
+      .def_readwrite("options", &CapillaryEngine::options)
+      .def_readwrite("radius", &CapillaryEngine::radius)
+      .def_readwrite("suction", &CapillaryEngine::suction)
+      .def_readwrite("waterArea", &CapillaryEngine::waterArea)
+      .def_readwrite("guessRadius", &CapillaryEngine::guessRadius)
+      .def_readwrite("conserveWater", &CapillaryEngine::conserveWater)
+      .def_readwrite("updatePeriod", &CapillaryEngine::updatePeriod)
+      .def_property_readonly("updates", &CapillaryEngine::updates)
+      .def_property_readonly("result", [](const CapillaryEngine& e) -> py::object {
+        return e.result() ? py::cast(*e.result()) : py::none();
+      });
   py::class_<VtkRecorder, PeriodicEngine, std::shared_ptr<VtkRecorder>>(m, "VtkRecorder")
       .def(py::init<>())
       .def_readwrite("fileName", &VtkRecorder::fileName);
@@ -344,6 +360,8 @@ void bindScene(py::module_& m) {
       .def_readwrite("trackEnergy", &Scene::trackEnergy)
       .def_property_readonly("energy", [](const Scene& s) { return energyDict(s.energy); })
       .def_readonly("unbalancedForce", &Scene::unbalancedForce)
+      .def("saveCheckpoint", &saveCheckpoint, py::arg("path"))
+      .def("loadCheckpoint", &loadCheckpoint, py::arg("path"))
       .def_property_readonly("contacts", &contactList,
                              "this step's contacts: list of dicts (bodies, kind, state, forces)");
 }

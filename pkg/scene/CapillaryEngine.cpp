@@ -10,10 +10,17 @@
 namespace capnmm {
 
 void CapillaryEngine::validate() const {
-  if (!(suction >= 0) || !(waterArea >= 0) || !std::isfinite(suction) ||
-      !std::isfinite(waterArea) || (suction > 0) == (waterArea > 0))
-    throw inputError("suction, water_area: exactly one must be > 0 (got suction ", suction,
-                     " Pa, water_area ", waterArea, " m^2)");
+  const Real controls[] = {radius, suction, waterArea};
+  int given = 0;
+  for (Real c : controls) {
+    if (!(c >= 0) || !std::isfinite(c))
+      throw inputError("radius, suction, water_area: must be finite and >= 0 (got ", radius, " m, ",
+                       suction, " Pa, ", waterArea, " m^2)");
+    given += c > 0;
+  }
+  if (given != 1)
+    throw inputError("radius, suction, water_area: exactly one must be > 0 (got radius ", radius,
+                     " m, suction ", suction, " Pa, water_area ", waterArea, " m^2)");
   if (updatePeriod < 1) throw inputError("update_period: must be >= 1 (got ", updatePeriod, ")");
 }
 
@@ -42,16 +49,22 @@ std::vector<BoundaryLoad> CapillaryEngine::loadsOf(const CapillaryResult& r, con
 }
 
 void CapillaryEngine::update(const Scene& scene) {
+  if (scene.bodies().empty())
+    throw inputError("O.bodies: no bodies to put water on (got 0 bodies)");
   std::vector<CapillaryBody> bodies;
   bodies.reserve(scene.bodies().size());
   for (const auto& b : scene.bodies())
-    bodies.push_back({ConvexPolygon(b->current(), "bodies[" + std::to_string(b->id) + "]"),
+    bodies.push_back({ConvexPolygon(b->current(), "O.bodies[" + std::to_string(b->id) + "]"),
                       b->contactAngle, b->wall});
   const CapillarySolver solver(std::move(bodies), options);
-  std::optional<Real> guess;
-  if (result_) guess = result_->radius;
-  result_ = suction > 0 ? solver.solveSuction(suction) : solver.solveWaterArea(waterArea, guess);
-  if (suction > 0 && conserveWater) waterArea = result_->waterArea, suction = 0;
+  if (radius > 0)
+    result_ = solver.solveRadius(radius);
+  else if (suction > 0)
+    result_ = solver.solveSuction(suction);
+  else
+    result_ = solver.solveWaterArea(waterArea,
+                                    result_ ? std::optional<Real>(result_->radius) : guessRadius);
+  if (waterArea == 0 && conserveWater) waterArea = result_->waterArea, radius = suction = 0;
   loads_ = loadsOf(*result_, scene, options.surfaceTension);
   lastUpdate_ = scene.iter;
   ++updates_;

@@ -13,22 +13,26 @@
 namespace capnmm {
 
 /// CapillaryEngine: every updatePeriod steps it solves the water distribution on the current
-/// (deformed, moved) boundaries, suction-controlled or holding a water area (warm-started from
-/// the last r), and turns suction Sm on every wetted piece (a point force Sm * length along the
-/// outward normal at the piece's midpoint: on a straight edge this is the consistent nodal force
-/// of the uniform load) and the surface tension Ts at every contact line (along the meniscus)
-/// into BoundaryLoads; every step it adds the last loads to the bodies. Put it after the
-/// InteractionLoop, before the integrator.
+/// (deformed, moved) boundaries at a given radius or suction, or holding a water area
+/// (warm-started from the last r), and turns suction Sm on every wetted piece (a point force Sm *
+/// length along the outward normal at the piece's midpoint: on a straight edge this is the
+/// consistent nodal force of the uniform load) and the surface tension Ts at every contact line
+/// (along the meniscus) into BoundaryLoads; every step it adds the last loads to the bodies. Put it
+/// after the InteractionLoop, before the integrator.
 class CapillaryEngine : public Engine {
  public:
   void action(Scene& scene) override;
   std::string className() const override { return "CapillaryEngine"; }
 
-  CapillaryOptions options;    ///< surface tension, pore area, domain, tolerances
-  Real suction = 0;            ///< Sm [Pa] > 0 for suction control, else 0
-  Real waterArea = 0;          ///< water area to hold [m^2] > 0 for volume control, else 0
-  bool conserveWater = false;  ///< with suction: from the first solve on, hold its water area
-  long updatePeriod = 1;       ///< steps between water updates, >= 1 [-]
+  CapillaryOptions options;  ///< surface tension, pore area, domain, tolerances
+  Real radius = 0;           ///< meniscus radius r [m] > 0 for radius control, else 0
+  Real suction = 0;          ///< Sm [Pa] > 0 for suction control, else 0
+  Real waterArea = 0;        ///< water area to hold [m^2] > 0 for volume control, else 0
+  /// First guess of r for volume control before any solve [m] (later: the last r).
+  std::optional<Real> guessRadius;
+  /// With radius or suction control: from the first solve on, hold its water area.
+  bool conserveWater = false;
+  long updatePeriod = 1;  ///< steps between water updates, >= 1 [-]
 
   /// The last solve, if any.
   const std::optional<CapillaryResult>& result() const { return result_; }

@@ -54,31 +54,46 @@ def solve_capillary(bodies, radius=None, suction=None, water_area=None, surface_
 
 
 class CapillaryEngine:
-    """Capillary water on the scene's bodies, each time the engine runs.
+    """Capillary water on the scene's bodies, and its forces on them, every updatePeriod steps.
 
     Give exactly one control: ``radius`` [m], ``suction`` [Pa] or ``waterArea`` [m^2]. Setting
-    one of these attributes later selects it as the control with that target. After a run, the
-    same attributes read the result (``radius``, ``suction``, ``waterArea``), together with
+    one of these attributes later selects it as the control with that target. With
+    ``conserveWater=True`` a radius or suction control holds, from the first solve on, the water
+    area of that solve (the water is conserved as the grains move). After a run, the same
+    attributes read the result (``radius``, ``suction``, ``waterArea``), together with
     ``poreArea, saturation, nMenisci, chi, iterations, areaMatched``, per-body numpy arrays
     ``wettedLength (N,), perimeter (N,), force (N, 2), forceSuction (N, 2), forceTension (N, 2),
     torque (N,), nContactLines (N,)``, ``menisci`` (list of dicts with centre, point1, point2,
     body1, body2, sweep), ``water`` (list of (outer (M, 2) array, [hole arrays])) and ``result``
     (the raw _capnmm.CapillaryResult). Before the first run they are None.
-    Volume-controlled runs start the root search from the previous radius (or ``guessRadius``).
+
+    In the engine list (after the InteractionLoop, before the integrator) the solve uses the
+    bodies where they are now (deformed grains: their current boundaries) and every step adds
+    suction on the wetted pieces and surface tension at the contact lines to the bodies (grains:
+    onto their patches through the weights; fixed bodies are not moved by it). Volume-controlled
+    runs start the root search from the previous radius (or ``guessRadius``).
     """
 
+    _RESULTS = ("saturation", "nMenisci", "chi", "iterations", "areaMatched", "wettedLength",
+                "perimeter", "force", "forceSuction", "forceTension", "torque", "nContactLines")
+
     def __init__(self, surfaceTension=0.07275, radius=None, suction=None, waterArea=None,
-                 poreArea=None, domain=None, guessRadius=None, label=None, dead=False):
+                 poreArea=None, domain=None, guessRadius=None, label=None, dead=False,
+                 updatePeriod=1, conserveWater=False):
+        self._core = _capnmm.CapillaryEngine()
         self._control, self._target = _checks.one_control(
             [("radius", radius), ("suction", suction), ("waterArea", waterArea)],
             "CapillaryEngine")
+        self._surfaceTension, self._poreArea, self._domain = 0.07275, None, None
         self.surfaceTension = surfaceTension
         self.poreArea = poreArea
         self.domain = domain
         self.guessRadius = guessRadius
         self.label = label
         self.dead = dead
-        self._set_result(None)
+        self.updatePeriod = updatePeriod
+        self.conserveWater = conserveWater
+        self._push_control()
 
     # -- inputs ------------------------------------------------------------------------------
 
@@ -92,9 +107,15 @@ class CapillaryEngine:
         """The value the control is held at."""
         return self._target
 
+    def _push_control(self):
+        self._core.radius = self._target if self._control == "radius" else 0.0
+        self._core.suction = self._target if self._control == "suction" else 0.0
+        self._core.waterArea = self._target if self._control == "waterArea" else 0.0
+
     def _set_control(self, name, value):
         self._target = _checks.positive(name, value)
         self._control = name
+        self._push_control()
 
     def _get_controlled(self, name):
         if self.result is not None:
@@ -111,6 +132,10 @@ class CapillaryEngine:
                          lambda self, v: self._set_control("waterArea", v),
                          doc="water area [m^2]: result after a run; setting it makes it the control")
 
+    def _push_options(self):
+        self._core.options = _capnmm.CapillaryOptions(self._surfaceTension, self._poreArea,
+                                                      self._domain)
+
     @property
     def surfaceTension(self):
         return self._surfaceTension
@@ -118,6 +143,7 @@ class CapillaryEngine:
     @surfaceTension.setter
     def surfaceTension(self, value):
         self._surfaceTension = _checks.positive("surfaceTension", value)
+        self._push_options()
 
     @property
     def poreArea(self):
@@ -129,6 +155,7 @@ class CapillaryEngine:
     @poreArea.setter
     def poreArea(self, value):
         self._poreArea = _checks.optional_positive("poreArea", value)
+        self._push_options()
 
     @property
     def domain(self):
@@ -137,45 +164,73 @@ class CapillaryEngine:
     @domain.setter
     def domain(self, value):
         self._domain = _checks.optional_points("domain", value)
+        self._push_options()
 
     @property
     def guessRadius(self):
-        return self._guessRadius
+        return self._core.guessRadius
 
     @guessRadius.setter
     def guessRadius(self, value):
-        self._guessRadius = _checks.optional_positive("guessRadius", value)
+        self._core.guessRadius = _checks.optional_positive("guessRadius", value)
 
-    # -- running -----------------------------------------------------------------------------
+    @property
+    def updatePeriod(self):
+        """Steps between water updates (the loads of the last update act in between)."""
+        return self._core.updatePeriod
 
-    def __call__(self, scene):
-        if len(scene.bodies) == 0:
-            raise ValueError("O.bodies: no bodies to put water on (got 0 bodies)")
-        bodies = [b.capillaryBody(f"O.bodies[{i}]") for i, b in enumerate(scene.bodies)]
-        guess = self._guessRadius
-        if self._control == "waterArea" and self.result is not None:
-            guess = self.result.radius  # warm start from the previous run
-        result = _solve(bodies, self._control, self._target, self._surfaceTension,
-                        self._poreArea, self._domain, guess)
-        self._set_result(result)
-        return result
+    @updatePeriod.setter
+    def updatePeriod(self, value):
+        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+            raise ValueError(f"updatePeriod: must be an integer >= 1 (got {value!r})")
+        self._core.updatePeriod = value
 
-    def _set_result(self, r):
-        self.result = r
-        names = ("saturation", "nMenisci", "chi", "iterations", "areaMatched", "wettedLength",
-                 "perimeter", "force", "forceSuction", "forceTension", "torque", "nContactLines")
-        for name in names:
-            setattr(self, name, None if r is None else getattr(r, name))
+    @property
+    def conserveWater(self):
+        return self._core.conserveWater
+
+    @conserveWater.setter
+    def conserveWater(self, value):
+        self._core.conserveWater = _checks.flag("conserveWater", value)
+
+    @property
+    def dead(self):
+        return self._core.dead
+
+    @dead.setter
+    def dead(self, value):
+        self._core.dead = _checks.flag("dead", value)
+
+    # -- results -----------------------------------------------------------------------------
+
+    @property
+    def result(self):
+        """The last solve (_capnmm.CapillaryResult), or None before the first."""
+        return self._core.result
+
+    @property
+    def updates(self):
+        """Solves so far."""
+        return self._core.updates
+
+    def __getattr__(self, name):
+        if name in CapillaryEngine._RESULTS:
+            r = self.__dict__["_core"].result
+            return None if r is None else getattr(r, name)
+        raise AttributeError(f"CapillaryEngine has no attribute {name!r}")
+
+    @property
+    def menisci(self):
+        r = self.result
         if r is None:
-            self.menisci = None
-            self.water = None
-            return
-        self.menisci = [
-            dict(centre=m.centre, point1=m.point1, point2=m.point2, body1=m.body1, body2=m.body2,
-                 sweep=m.sweep)
-            for m in r.menisci
-        ]
-        self.water = [(w.outer, list(w.holes)) for w in r.water]
+            return None
+        return [dict(centre=m.centre, point1=m.point1, point2=m.point2, body1=m.body1,
+                     body2=m.body2, sweep=m.sweep) for m in r.menisci]
+
+    @property
+    def water(self):
+        r = self.result
+        return None if r is None else [(w.outer, list(w.holes)) for w in r.water]
 
     def __repr__(self):
         return (f"<CapillaryEngine control={self._control}={self._target:g} "

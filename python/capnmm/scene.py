@@ -49,6 +49,8 @@ def _as_core_engine(engine, scene):
     """The C++ engine itself, or a CallbackEngine running a Python engine in its place."""
     if isinstance(engine, _capnmm.Engine):
         return engine
+    if isinstance(getattr(engine, "_core", None), _capnmm.Engine):
+        return engine._core  # a Python front end of a C++ engine (CapillaryEngine)
     run = engine.step if callable(getattr(engine, "step", None)) else engine
 
     def call():
@@ -84,6 +86,7 @@ class Scene:
         engines = list(engines)
         for i, e in enumerate(engines):
             if not (isinstance(e, _capnmm.Engine) or callable(e)
+                    or isinstance(getattr(e, "_core", None), _capnmm.Engine)
                     or callable(getattr(e, "step", None))):
                 raise ValueError(
                     f"O.engines[{i}]: must be an engine, callable as engine(scene) or have "
@@ -134,6 +137,18 @@ class Scene:
     @trackEnergy.setter
     def trackEnergy(self, value):
         self._core.trackEnergy = _checks.flag("trackEnergy", value)
+
+    def saveCheckpoint(self, path):
+        """Writes the dynamic state (clock, every body's state, contact histories, engine
+        counters) to a JSON file, atomically, to resume a long run with loadCheckpoint."""
+        self._core.engines = [_as_core_engine(e, self) for e in self._engines]
+        self._core.saveCheckpoint(str(path))
+
+    def loadCheckpoint(self, path):
+        """Restores a saveCheckpoint file into this scene, which the script has built the same
+        way (same bodies and engines, in order); the run then continues bit for bit."""
+        self._core.engines = [_as_core_engine(e, self) for e in self._engines]
+        self._core.loadCheckpoint(str(path))
 
     def coverCounts(self):
         """NMM cover sizes: {'patches', 'elements'} in total and 'perBody' (id -> (patches,

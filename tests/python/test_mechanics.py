@@ -207,3 +207,33 @@ def test_loading_plate_under_300_kPa_compresses_the_grain_to_that_stress():
     assert plate.force[1] == pytest.approx(p * A, rel=1e-3)   # the grain holds the plate up
     counts = O.coverCounts()
     assert counts["patches"] == grain.patchCount and counts["elements"] == grain.elementCount
+
+
+def _falling_pair():
+    O.reset()
+    O.bodies.append(rectangle((-A, -A), (3 * A, 0), wall=True, material=WALL))
+    O.bodies.append(Grain(square(0, 0), material=MAT, spacing=A / 3))
+    top = Grain(square(0.3 * A, 1.05 * A, 0.7 * A), material=MAT, spacing=A / 3)
+    O.bodies.append(top)
+    top.velocities = np.tile([0.02, -0.2], (top.patchCount, 1))
+    O.gravity = (0, -G)
+    O.engines = engines(damping=0.1)
+
+
+def test_checkpoint_resumes_bit_for_bit(tmp_path):
+    _falling_pair()
+    O.run(2000)
+    O.saveCheckpoint(tmp_path / "state.json")
+    O.run(1000)
+    reference = [b.displacements.copy() for b in O.bodies[1:]]
+    _falling_pair()
+    O.loadCheckpoint(tmp_path / "state.json")
+    assert O.iter == 2000
+    O.run(1000)
+    for b, u in zip(O.bodies[1:], reference):
+        assert np.array_equal(b.displacements, u)
+    O.reset()
+    O.bodies.append(Grain(square(0, 0), material=MAT, spacing=A / 3))
+    O.engines = engines()
+    with pytest.raises(ValueError, match="bodies: 3 in the checkpoint, 1 in the scene"):
+        O.loadCheckpoint(tmp_path / "state.json")

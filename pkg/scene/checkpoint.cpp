@@ -1,0 +1,250 @@
+// SPDX-License-Identifier: MIT
+#include "scene/checkpoint.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/errors.hpp"
+#include "io/json_io.hpp"
+#include "scene/InteractionLoop.hpp"
+#include "scene/scene.hpp"
+
+namespace capnmm {
+
+namespace {
+
+using Json = nlohmann::json;
+constexpr const char* kFormat = "capnmm-checkpoint";
+constexpr int kVersion = 1;
+
+Json vectorJson(const Eigen::VectorXd& v, const std::string& field) {
+  Json a = Json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i])) throw inputError(field, "[", i, "]: not finite (", v[i], ")");
+    a.push_back(v[i]);
+  }
+  return a;
+}
+
+Real finite(Real x, const std::string& field) {
+  if (!std::isfinite(x)) throw inputError(field, ": not finite (", x, ")");
+  return x;
+}
+
+Json vec2Json(const Vec2& v, const std::string& field) {
+  return Json::array({finite(v.x(), field + ".x"), finite(v.y(), field + ".y")});
+}
+
+Json bodyJson(const Body& b) {
+  const std::string f = "bodies[" + std::to_string(b.id) + "]";
+  Json j;
+  j["vertices"] = b.reference().size();
+  j["massScale"] = b.massScale();
+  j["fixed"] = b.fixed();
+  if (b.isDeformable()) {
+    const GrainState& s = b.grain().state;
+    j["kind"] = "deformable";
+    j["patches"] = b.grain().cover.patches().size();
+    j["u"] = vectorJson(s.u, f + ".u");
+    j["v"] = vectorJson(s.v, f + ".v");
+    j["dampingDissipation"] = finite(s.dampingDissipation, f + ".dampingDissipation");
+    j["time"] = s.time;
+    j["steps"] = s.steps;
+    j["midStep"] = s.midStep;
+  } else {
+    const RigidState& s = b.rigid();
+    j["kind"] = "rigid";
+    j["position"] = vec2Json(s.position, f + ".position");
+    j["angle"] = finite(s.angle, f + ".angle");
+    j["velocity"] = vec2Json(s.velocity, f + ".velocity");
+    j["angularVelocity"] = finite(s.angularVelocity, f + ".angularVelocity");
+    j["blocked"] = s.blocked;
+    j["appliedForce"] = vec2Json(s.appliedForce, f + ".appliedForce");
+    j["appliedTorque"] = finite(s.appliedTorque, f + ".appliedTorque");
+    j["dampingDissipation"] = finite(s.dampingDissipation, f + ".dampingDissipation");
+    j["steps"] = s.steps;
+  }
+  return j;
+}
+
+Json engineJson(const Engine& e) {
+  Json j;
+  j["class"] = e.className();
+  if (const auto* p = dynamic_cast<const PeriodicEngine*>(&e))
+    j["periodic"] = {{"iterLast", p->iterLast}, {"virtLast", p->virtLast}, {"nDone", p->nDone}};
+  if (const auto* loop = dynamic_cast<const InteractionLoop*>(&e)) {
+    Json contacts = Json::array();
+    for (const auto& [k, h] : loop->law.histories())
+      contacts.push_back({k.vertexBody, k.vertexIndex, k.edgeBody, k.edgeIndex, h.shearForce,
+                          h.tangentialPosition, h.slip, h.slipWork,
+                          h.state == ContactState::Sliding ? 2 : 1});
+    j["contacts"] = contacts;
+    j["slipWork"] = loop->law.totalSlipWork();
+  }
+  return j;
+}
+
+Eigen::VectorXd vectorFrom(const Json& a, std::size_t size, const std::string& field) {
+  if (!a.is_array() || a.size() != size)
+    throw inputError(field, ": must be an array of ", size, " numbers");
+  Eigen::VectorXd v(static_cast<Eigen::Index>(size));
+  for (std::size_t i = 0; i < size; ++i) v[static_cast<Eigen::Index>(i)] = a[i].get<Real>();
+  return v;
+}
+
+Vec2 vec2From(const Json& a, const std::string& field) {
+  const Eigen::VectorXd v = vectorFrom(a, 2, field);
+  return Vec2(v[0], v[1]);
+}
+
+// Reads one body's state into b; with apply = false only checks (nothing changes).
+void restoreBody(const Json& j, Body& b, bool apply) {
+  const std::string f = "bodies[" + std::to_string(b.id) + "]";
+  const std::string kind = j.at("kind").get<std::string>();
+  if (kind != (b.isDeformable() ? "deformable" : "rigid"))
+    throw inputError(f, ".kind: the checkpoint has a ", kind, " body here");
+  if (j.at("vertices").get<std::size_t>() != b.reference().size())
+    throw inputError(f, ".vertices: ", j.at("vertices").get<std::size_t>(), " in the checkpoint, ",
+                     b.reference().size(), " in the scene");
+  const Real scale = j.at("massScale").get<Real>();
+  const bool fixed = j.at("fixed").get<bool>();
+  if (b.isDeformable()) {
+    const std::size_t patches = b.grain().cover.patches().size();
+    if (j.at("patches").get<std::size_t>() != patches)
+      throw inputError(f, ".patches: ", j.at("patches").get<std::size_t>(), " in the checkpoint, ",
+                       patches, " in the scene (same mesh spacing?)");
+    const Eigen::VectorXd u = vectorFrom(j.at("u"), 2 * patches, f + ".u");
+    const Eigen::VectorXd v = vectorFrom(j.at("v"), 2 * patches, f + ".v");
+    const Real damping = j.at("dampingDissipation").get<Real>();
+    const Real time = j.at("time").get<Real>();
+    const auto steps = j.at("steps").get<std::size_t>();
+    const bool mid = j.at("midStep").get<bool>();
+    if (!apply) return;
+    b.setMassScale(scale);
+    b.setFixed(fixed);
+    GrainState& s = b.grain().state;
+    s.u = u, s.v = v, s.dampingDissipation = damping, s.time = time, s.steps = steps;
+    s.midStep = mid;
+    s.forcesCurrent = false;
+  } else {
+    RigidState r = b.rigid();
+    r.position = vec2From(j.at("position"), f + ".position");
+    r.angle = j.at("angle").get<Real>();
+    r.velocity = vec2From(j.at("velocity"), f + ".velocity");
+    r.angularVelocity = j.at("angularVelocity").get<Real>();
+    r.blocked = j.at("blocked").get<unsigned>();
+    if (r.blocked & ~kBlockAll) throw inputError(f, ".blocked: bad mask ", r.blocked);
+    r.appliedForce = vec2From(j.at("appliedForce"), f + ".appliedForce");
+    r.appliedTorque = j.at("appliedTorque").get<Real>();
+    r.dampingDissipation = j.at("dampingDissipation").get<Real>();
+    r.steps = j.at("steps").get<long>();
+    if (!apply) return;
+    b.setMassScale(scale);
+    const Real mass = b.rigid().mass, inertia = b.rigid().inertia;
+    b.rigid() = r;
+    b.rigid().mass = mass, b.rigid().inertia = inertia;
+    (void)fixed;  // a rigid body's fixedness is its blocked mask
+  }
+  b.updateBoundary();
+}
+
+void restoreEngine(const Json& j, Engine& e, std::size_t index, bool apply) {
+  const std::string f = "engines[" + std::to_string(index) + "]";
+  if (j.at("class").get<std::string>() != e.className())
+    throw inputError(f, ".class: ", j.at("class").get<std::string>(), " in the checkpoint, ",
+                     e.className(), " in the scene");
+  if (auto* p = dynamic_cast<PeriodicEngine*>(&e)) {
+    const Json& q = j.at("periodic");
+    const long iterLast = q.at("iterLast").get<long>(), nDone = q.at("nDone").get<long>();
+    const Real virtLast = q.at("virtLast").get<Real>();
+    if (apply) p->iterLast = iterLast, p->virtLast = virtLast, p->nDone = nDone;
+  }
+  if (auto* loop = dynamic_cast<InteractionLoop*>(&e)) {
+    std::map<ContactKey, ShearHistory> histories;
+    for (const Json& c : j.at("contacts")) {
+      if (!c.is_array() || c.size() != 9) throw inputError(f, ".contacts: entries of 9 values");
+      ContactKey k{c[0].get<int>(), c[1].get<int>(), c[2].get<int>(), c[3].get<int>()};
+      ShearHistory h;
+      h.shearForce = c[4].get<Real>();
+      h.tangentialPosition = c[5].get<Real>();
+      h.slip = c[6].get<Real>();
+      h.slipWork = c[7].get<Real>();
+      h.state = c[8].get<int>() == 2 ? ContactState::Sliding : ContactState::Locked;
+      histories[k] = h;
+    }
+    const Real slipWork = j.at("slipWork").get<Real>();
+    if (apply) loop->law.restore(histories, slipWork);
+  }
+}
+
+void restore(const Json& doc, Scene& scene, bool apply) {
+  if (doc.value("format", "") != kFormat || doc.value("version", 0) != kVersion)
+    throw inputError("format: not a ", kFormat, " version ", kVersion, " file");
+  const Json& bodies = doc.at("bodies");
+  if (bodies.size() != scene.bodies().size())
+    throw inputError("bodies: ", bodies.size(), " in the checkpoint, ", scene.bodies().size(),
+                     " in the scene");
+  const Json& engines = doc.at("engines");
+  if (engines.size() != scene.engines.size())
+    throw inputError("engines: ", engines.size(), " in the checkpoint, ", scene.engines.size(),
+                     " in the scene");
+  for (std::size_t i = 0; i < bodies.size(); ++i) restoreBody(bodies[i], *scene.bodies()[i], apply);
+  for (std::size_t i = 0; i < engines.size(); ++i)
+    restoreEngine(engines[i], *scene.engines[i], i, apply);
+  const Real time = doc.at("time").get<Real>(), dt = doc.at("dt").get<Real>();
+  const long iter = doc.at("iter").get<long>();
+  const Json& e = doc.at("energy");
+  EnergyTracker en;
+  en.kinetic = e.at("kinetic").get<Real>();
+  en.elastic = e.at("elastic").get<Real>();
+  en.contact = e.at("contact").get<Real>();
+  en.gravity = e.at("gravity").get<Real>();
+  en.damping = e.at("damping").get<Real>();
+  en.friction = e.at("friction").get<Real>();
+  en.boundaryWork = e.at("boundaryWork").get<Real>();
+  const Real unbalanced = doc.at("unbalancedForce").get<Real>();
+  if (!apply) return;
+  scene.time = time;
+  scene.iter = iter;
+  scene.energy = en;
+  scene.unbalancedForce = unbalanced;
+  scene.setTimeStep(dt);
+}
+
+}  // namespace
+
+void saveCheckpoint(const Scene& scene, const std::string& path) {
+  Json doc;
+  doc["format"] = kFormat;
+  doc["version"] = kVersion;
+  doc["time"] = scene.time;
+  doc["iter"] = scene.iter;
+  doc["dt"] = scene.timeStepFixed() ? scene.timeStep() : 0.0;
+  const EnergyTracker& e = scene.energy;
+  doc["energy"] = {{"kinetic", e.kinetic},          {"elastic", e.elastic},
+                   {"contact", e.contact},          {"gravity", e.gravity},
+                   {"damping", e.damping},          {"friction", e.friction},
+                   {"boundaryWork", e.boundaryWork}};
+  doc["unbalancedForce"] = scene.unbalancedForce;
+  doc["bodies"] = Json::array();
+  for (const auto& b : scene.bodies()) doc["bodies"].push_back(bodyJson(*b));
+  doc["engines"] = Json::array();
+  for (const auto& en : scene.engines) doc["engines"].push_back(engineJson(*en));
+  writeFileAtomic(path, doc.dump());
+}
+
+void loadCheckpoint(Scene& scene, const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw inputError("path: cannot read checkpoint '", path, "'");
+  Json doc;
+  try {
+    doc = Json::parse(in);
+    restore(doc, scene, false);
+  } catch (const Json::exception& e) {
+    throw inputError("path: '", path, "' is not a valid checkpoint (", e.what(), ")");
+  }
+  restore(doc, scene, true);
+}
+
+}  // namespace capnmm
