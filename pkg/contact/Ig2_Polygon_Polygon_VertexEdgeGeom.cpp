@@ -80,18 +80,31 @@ void vertexPass(const Ig2_Polygon_Polygon_VertexEdgeGeom& ig, Real cosTol,
     const Vec2& x = p[i];
     const Vec2 outside = (box.lo - x).cwiseMax(x - box.hi);
     if (outside.maxCoeff() > far) continue;
-    if (signedDistance(q, normalsQ, x) > ig.reach) continue;
+    const Real depth = signedDistance(q, normalsQ, x);
+    if (depth > ig.reach) continue;
     const Vec2& nPrev = normalsP[prev(i, np)];
     const Vec2& nNext = normalsP[i];
     const Vec2 bisector = nPrev + nNext;
+    // The nearest edge that faces the vertex (normal against its bisector). Outside q only
+    // facing edges within the reach of the nearest edge count, else the nearest edge is taken:
+    // an outside vertex whose bisector turns away from the near edges must not be paired with a
+    // facing edge on q's far side (a deep, false penetration).
+    thread_local std::vector<Real> distance;
+    distance.resize(nq);
     int best = -1;
-    Real bestDist = std::numeric_limits<Real>::infinity();
     for (std::size_t j = 0; j < nq; ++j) {
-      if (normalsQ[j].dot(bisector) >= 0) continue;
-      const Real d = segmentDistance(x, q[j], q[next(j, nq)]);
-      if (d < bestDist) bestDist = d, best = static_cast<int>(j);
+      distance[j] = segmentDistance(x, q[j], q[next(j, nq)]);
+      if (best < 0 || distance[j] < distance[static_cast<std::size_t>(best)])
+        best = static_cast<int>(j);
     }
-    if (best < 0) continue;
+    const Real band = depth > 0 ? distance[static_cast<std::size_t>(best)] + ig.reach
+                                : std::numeric_limits<Real>::infinity();
+    int facing = -1;
+    for (std::size_t j = 0; j < nq; ++j)
+      if (normalsQ[j].dot(bisector) < 0 && distance[j] <= band &&
+          (facing < 0 || distance[j] < distance[static_cast<std::size_t>(facing)]))
+        facing = static_cast<int>(j);
+    if (facing >= 0) best = facing;
     const std::size_t j = static_cast<std::size_t>(best);
     const Vec2 q0 = q[j], q1 = q[next(j, nq)];
     Candidate c;

@@ -14,7 +14,9 @@ namespace capnmm {
 ///
 /// Every vertex p of one polygon whose signed distance to the other is <= reach is paired with
 /// the nearest edge (segment distance) among the other's edges that face it (edge normal opposed
-/// to the vertex's outward bisector); ties go to the lower edge index. Then:
+/// to the vertex's outward bisector); for a vertex outside the other polygon only facing edges
+/// within reach of its nearest edge count, and if there is none the nearest edge is taken (never
+/// a facing edge on the far side); ties go to the lower edge index. Then:
 ///  - EdgeEdge: an edge adjacent to p is antiparallel to the chosen edge within
 ///    parallelTolerance. Two overlapping edges thus give two contacts, the overlap's two ends
 ///    (the paper's decomposition into two angle-edge contacts); length = half the overlap.

@@ -144,5 +144,26 @@ TEST(VertexEdgeGeom, BadInputNamesTheField) {
   expectField(ig, a, "corner_tolerance");
 }
 
+// A flat triangle lying 1e-3 deep across the top edge of the unit square, its apex 1e-3 above
+// it: the apex's bisector points up, away from the top edge, so the only edge that "faces" it
+// is the square's far (bottom) edge. The apex must not be paired with that edge (a false
+// penetration of 1.001); every contact lies at the top edge, at most 1e-3 deep.
+TEST(VertexEdgeGeom, OutsideVertexTurnedAwayIsNotPairedWithTheFarSide) {
+  Ig2_Polygon_Polygon_VertexEdgeGeom ig;
+  ig.reach = 0.01;
+  const std::vector<Vec2> sliver{{0.3, 0.999}, {0.7, 0.999}, {0.5, 1.001}};
+  const auto c = ig(rectangle(0, 0, 1, 1), 0, sliver, 1);
+  bool apex = false;
+  for (const VertexEdgeGeom& g : c) {
+    EXPECT_GE(g.gap, -1e-3 - kTol);
+    if (g.vertexBody == 1 && g.vertexIndex == 2) {
+      apex = true;
+      EXPECT_EQ(g.edgeIndex, 2);  // the top edge
+      EXPECT_NEAR(g.gap, 1e-3, kTol);
+    }
+  }
+  EXPECT_TRUE(apex);
+}
+
 }  // namespace
 }  // namespace capnmm
