@@ -19,8 +19,9 @@ Random convex polygons (5-8 corners on a circle, diameters 0.8-1.2 mm, random or
 placed on a grid inside a box of rigid walls (a floor and two frictionless side walls), each a
 deformable NMM grain (plane strain, E = 100 MPa, nu = 0.25, rho = 2650 kg/m^3, mesh side
 h = 0.3 mm, interface friction 30 deg). Gravity pulls them down; Cundall damping 0.3 brings the
-packing to rest. A PyRunner records the history (plot.addData), a VtkRecorder writes ParaView
-files. The run stops when the unbalanced force is below 1e-3.
+packing to rest; selective density scaling (inertia added to the light rim patches only)
+triples the time step. A PyRunner records the history (plot.addData), a VtkRecorder writes
+ParaView files. The run stops when the unbalanced force is below 1e-3.
 
 Check (exit status 1 if it fails): with frictionless side walls the floor carries the whole
 weight of the grains, so floor reaction / total weight = 1 within 0.5 %.
@@ -123,13 +124,20 @@ def main(argv=None):
         PyRunner(command=record, iterPeriod=500),
         VtkRecorder(fileName=str(out / "vtk" / "settling-"), iterPeriod=20000),
     ]
+    # Quasi-static: selective density scaling lets the light rim patches take a 3x larger step
+    # (their inertia grows, the weight does not).
+    dt0 = O.dt
+    O.densityScaling(3 * dt0)
     print(f"nmm_settling: {len(grains)} grains, {counts['patches']} patches, "
-          f"{counts['elements']} elements, dt = {O.dt:.3e} s", flush=True)
+          f"{counts['elements']} elements, dt = {O.dt:.3e} s (automatic {dt0:.3e} s)", flush=True)
 
     # 5. Run until the packing is at rest.
     chunk, limit = 5000, 2_000_000
     while O.iter < limit:
-        O.run(chunk, progress=chunk if not args.quick else 0)
+        O.run(chunk)
+        if not args.quick and O.iter % 100_000 == 0:
+            print(f"  step {O.iter}, t = {O.time:.4g} s, unbalanced {O.unbalancedForce:.3g}",
+                  flush=True)
         if O.iter > 20000 and O.unbalancedForce < 1e-3:
             break
     reaction = -floor.force[1]

@@ -9,17 +9,21 @@
 
 namespace capnmm {
 
-Real maxFrequencyBound(const PhysicalCover& cover, const ElasticMaterial& material) {
-  const auto n = static_cast<Eigen::Index>(cover.dofCount());
-  Eigen::VectorXd rowSums = Eigen::VectorXd::Zero(n);
+Eigen::VectorXd stiffnessRowSums(const PhysicalCover& cover, const ElasticMaterial& material) {
+  Eigen::VectorXd rowSums = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(cover.dofCount()));
   for (const auto& e : cover.elements()) {
     const ElementMatrix Ke = elementStiffness(e, material);
     const auto dofs = elementDofs(e);
     for (int i = 0; i < 6; ++i) rowSums[dofs[i]] += Ke.row(i).cwiseAbs().sum();
   }
+  return rowSums;
+}
+
+Real maxFrequencyBound(const PhysicalCover& cover, const ElasticMaterial& material) {
+  const Eigen::VectorXd rowSums = stiffnessRowSums(cover, material);
   const Eigen::VectorXd m = assembleLumpedMass(cover, material);
   Real w2 = 0;
-  for (Eigen::Index i = 0; i < n; ++i)
+  for (Eigen::Index i = 0; i < rowSums.size(); ++i)
     if (m[i] > 0) w2 = std::max(w2, rowSums[i] / m[i]);
   return std::sqrt(w2);
 }

@@ -3,10 +3,16 @@
 // one grain, from an upper bound of its highest natural frequency. 2D, per unit thickness, SI.
 #pragma once
 
+#include <Eigen/Core>
+
 #include "cover/elastic_material.hpp"
 #include "cover/physical_cover.hpp"
 
 namespace capnmm {
+
+/// Gershgorin row sums sum_j |K_ij| of the grain's stiffness, accumulated element by element
+/// (sum_e |K_e| rows, an upper bound of the |K| rows), per DOF [N/m per m].
+Eigen::VectorXd stiffnessRowSums(const PhysicalCover& cover, const ElasticMaterial& material);
 
 /// Bound omega_hat >= omega_max of K phi = omega^2 M phi (lumped M) by Gershgorin's theorem on
 /// M^-1 K: omega_hat^2 = max_i sum_j |K_ij| / m_i, with the row sums accumulated element by

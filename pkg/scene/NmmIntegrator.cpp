@@ -71,10 +71,10 @@ void NmmIntegrator::action(Scene& scene) {
 void NmmIntegrator::integrateGrain(Scene& scene, Body& body, std::size_t slot, Real dt) {
   DeformableGrain& g = body.grain();
   GrainState& s = g.state;
-  const Real scale = body.massScale();
+  const Eigen::VectorXd& weight = body.trueMass();  // gravity acts on the true mass
   if (scene.trackEnergy) {
     for (Eigen::Index k = 0; k < s.u.size(); k += 2)
-      gravity_ -= s.mass[k] / scale * scene.gravity.dot(Vec2(s.u[k], s.u[k + 1]));
+      gravity_ -= weight[k] * scene.gravity.dot(Vec2(s.u[k], s.u[k + 1]));
     damping_ += s.dampingDissipation;
   }
   if (body.fixed()) {
@@ -86,8 +86,8 @@ void NmmIntegrator::integrateGrain(Scene& scene, Body& body, std::size_t slot, R
     sl.body = &body,
     sl.integrator = std::make_unique<CoverIntegrator>(g.cover, g.material, dt, damping);
   for (Eigen::Index k = 0; k < s.u.size(); k += 2) {
-    s.externalForce[k] += s.mass[k] / scale * scene.gravity.x();
-    s.externalForce[k + 1] += s.mass[k + 1] / scale * scene.gravity.y();
+    s.externalForce[k] += weight[k] * scene.gravity.x();
+    s.externalForce[k + 1] += weight[k + 1] * scene.gravity.y();
   }
   if (s.midStep)
     sl.integrator->endStep(s);  // v(n), f(n)

@@ -47,11 +47,9 @@ std::shared_ptr<Body> Body::deformable(const ConvexPolygon& shape, const Elastic
   std::shared_ptr<Body> b(new Body(BodyKind::Deformable, shape, contactMaterial));
   b->grain_ = std::make_unique<DeformableGrain>(shape, mesh, material, contactMaterial);
   const DeformableGrain& g = *b->grain_;
-  b->elasticFrequency2_ = std::pow(maxFrequencyBound(g.cover, g.material), 2);
-  b->grainPointMass_ = std::numeric_limits<Real>::infinity();
-  for (std::size_t i = 0; i < g.boundary.size(); ++i)
-    b->grainPointMass_ =
-        std::min(b->grainPointMass_, contactPointMass(g.boundary.vertexWeights(i), g.state));
+  b->trueMass_ = g.state.mass;
+  b->rowSums_ = stiffnessRowSums(g.cover, g.material);
+  b->refreshBounds();
   b->updateBoundary();
   return b;
 }
@@ -121,23 +119,76 @@ Aabb Body::bound() const {
   return box;
 }
 
+void Body::refreshBounds() {
+  const DeformableGrain& g = *grain_;
+  elasticFrequency2_ = 0;
+  for (Eigen::Index i = 0; i < rowSums_.size(); ++i)
+    elasticFrequency2_ = std::max(elasticFrequency2_, rowSums_[i] / g.state.mass[i]);
+  grainPointMass_ = std::numeric_limits<Real>::infinity();
+  for (std::size_t i = 0; i < g.boundary.size(); ++i)
+    grainPointMass_ =
+        std::min(grainPointMass_, contactPointMass(g.boundary.vertexWeights(i), g.state));
+}
+
 Real Body::mass() const {
-  if (grain_) return grain_->state.mass.sum() / 2 / massScale_;
+  if (grain_) return trueMass_.sum() / 2;
   return rigid_.mass / massScale_;
+}
+
+Real Body::massScale() const {
+  return grain_ ? grain_->state.mass.sum() / trueMass_.sum() : massScale_;
 }
 
 void Body::setMassScale(Real factor) {
   if (!std::isfinite(factor) || factor < 1)
     throw inputError("mass_scale: must be a finite number >= 1 (got ", factor, ")");
-  const Real ratio = factor / massScale_;
   if (grain_) {
-    grain_->state.mass *= ratio;
+    grain_->state.mass = factor * trueMass_;
     grain_->state.forcesCurrent = false;
-  } else {
-    rigid_.mass *= ratio;
-    rigid_.inertia *= ratio;
+    refreshBounds();
+    return;
   }
+  const Real ratio = factor / massScale_;
+  rigid_.mass *= ratio;
+  rigid_.inertia *= ratio;
   massScale_ = factor;
+}
+
+void Body::raiseInertia(Real elasticLimit, Real contactFloor) {
+  if (!(elasticLimit > 0) || !(contactFloor >= 0) || !std::isfinite(elasticLimit) ||
+      !std::isfinite(contactFloor))
+    throw inputError("raise_inertia: limits must be finite and > 0 (got ", elasticLimit, ", ",
+                     contactFloor, ")");
+  if (!grain_) throw inputError("raise_inertia: body ", id, " is rigid (use massScale)");
+  Eigen::VectorXd& m = grain_->state.mass;
+  m = trueMass_;
+  const Real up = 1 + 1e-12;  // round the bounds up, so they hold after the divisions
+  for (Eigen::Index i = 0; i < m.size(); ++i)
+    m[i] = std::max(m[i], up * rowSums_[i] / elasticLimit);
+  for (std::size_t v = 0; v < grain_->boundary.size(); ++v) {
+    const PointWeights& w = grain_->boundary.vertexWeights(v);
+    for (int k = 0; k < 3; ++k)
+      if (w.weights[k] != 0)
+        for (int d = 0; d < 2; ++d) {
+          const auto i = static_cast<Eigen::Index>(2 * w.patches[k] + d);
+          m[i] = std::max(m[i], up * contactFloor);
+        }
+  }
+  for (Eigen::Index i = 0; i < m.size(); i += 2) m[i] = m[i + 1] = std::max(m[i], m[i + 1]);
+  grain_->state.forcesCurrent = false;
+  refreshBounds();
+}
+
+void Body::setInertia(const Eigen::VectorXd& mass) {
+  if (!grain_) throw inputError("mass: body ", id, " is rigid (use massScale)");
+  if (mass.size() != trueMass_.size())
+    throw inputError("mass: ", mass.size(), " entries for a grain of ", trueMass_.size(), " DOFs");
+  for (Eigen::Index i = 0; i < mass.size(); ++i)
+    if (!(mass[i] >= trueMass_[i]) || !std::isfinite(mass[i]))
+      throw inputError("mass[", i, "]: ", mass[i], " is below the true mass ", trueMass_[i]);
+  grain_->state.mass = mass;
+  grain_->state.forcesCurrent = false;
+  refreshBounds();
 }
 
 bool Body::fixed() const { return grain_ ? fixedGrain_ : rigid_.blocked == kBlockAll; }

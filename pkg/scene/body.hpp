@@ -84,17 +84,28 @@ class Body {
 
   /// Total (true) mass [kg/m].
   Real mass() const;
-  /// Inertia / true mass (density scaling, >= 1) [-].
-  Real massScale() const { return massScale_; }
-  /// Multiplies the inertia (not the weight) by `factor` >= 1 relative to the true mass.
+  /// A grain's true lumped mass per DOF (gravity acts on it) [kg/m]; empty for rigid bodies.
+  const Eigen::VectorXd& trueMass() const { return trueMass_; }
+  /// Total inertia / total true mass (density scaling, >= 1) [-].
+  Real massScale() const;
+  /// Inertia (not weight) = `factor` >= 1 times the true mass, uniformly.
   void setMassScale(Real factor);
+  /// Selective mass scaling of a grain: each DOF's inertia is raised, from its true mass, to at
+  /// least rowSum_i / elasticLimit (so its Gershgorin frequency^2 is <= elasticLimit), and each
+  /// patch that weights a boundary vertex to at least contactFloor (so every boundary point mass
+  /// is >= contactFloor, since sum w^2 <= 1); only the light rim patches change. Grains only
+  /// (InputError for a rigid body). elasticLimit > 0 [rad^2/s^2], contactFloor >= 0 [kg/m].
+  void raiseInertia(Real elasticLimit, Real contactFloor);
+  /// Replaces a grain's inertia per DOF (restoring a checkpoint); throws InputError naming
+  /// `mass` unless it has one entry per DOF, each >= the true mass.
+  void setInertia(const Eigen::VectorXd& mass);
 
-  /// Gershgorin bound omega_hat^2 of the grain's elements with the present inertia (computed
-  /// once at unit scale, divided by massScale); 0 for rigid bodies [rad^2/s^2].
-  Real elasticFrequency2() const { return elasticFrequency2_ / massScale_; }
+  /// Gershgorin bound omega_hat^2 = max_i rowSum_i / m_i of the grain's elements with the
+  /// present inertia; 0 for rigid bodies [rad^2/s^2].
+  Real elasticFrequency2() const { return elasticFrequency2_; }
   /// Smallest contactPointMass of the grain's boundary vertices with the present inertia;
   /// rigid bodies: see smallestPointMass (scene_time_step.hpp) [kg/m].
-  Real grainPointMass() const { return grainPointMass_ * massScale_; }
+  Real grainPointMass() const { return grainPointMass_; }
 
   /// A fixed body: every DOF blocked (deformable: the grain does not move at all).
   bool fixed() const;
@@ -118,8 +129,12 @@ class Body {
   Real density_ = 0;         // rigid: [kg/m^3]
   RigidState rigid_;
   bool fixedGrain_ = false;
-  Real massScale_ = 1;
-  Real elasticFrequency2_ = 0, grainPointMass_ = 0;  // at unit mass scale
+  void refreshBounds();  // elasticFrequency2_ and grainPointMass_ from the present inertia
+
+  Real massScale_ = 1;        // rigid: inertia / true mass
+  Eigen::VectorXd trueMass_;  // grain: true lumped mass per DOF
+  Eigen::VectorXd rowSums_;   // grain: Gershgorin stiffness row sums per DOF
+  Real elasticFrequency2_ = 0, grainPointMass_ = 0;
   std::vector<Vec2> current_;
 };
 

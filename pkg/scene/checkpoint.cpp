@@ -40,11 +40,11 @@ Json bodyJson(const Body& b) {
   const std::string f = "bodies[" + std::to_string(b.id) + "]";
   Json j;
   j["vertices"] = b.reference().size();
-  j["massScale"] = b.massScale();
   j["fixed"] = b.fixed();
   if (b.isDeformable()) {
     const GrainState& s = b.grain().state;
     j["kind"] = "deformable";
+    j["mass"] = vectorJson(s.mass, f + ".mass");
     j["patches"] = b.grain().cover.patches().size();
     j["u"] = vectorJson(s.u, f + ".u");
     j["v"] = vectorJson(s.v, f + ".v");
@@ -55,6 +55,7 @@ Json bodyJson(const Body& b) {
   } else {
     const RigidState& s = b.rigid();
     j["kind"] = "rigid";
+    j["massScale"] = b.massScale();
     j["position"] = vec2Json(s.position, f + ".position");
     j["angle"] = finite(s.angle, f + ".angle");
     j["velocity"] = vec2Json(s.velocity, f + ".velocity");
@@ -107,13 +108,17 @@ void restoreBody(const Json& j, Body& b, bool apply) {
   if (j.at("vertices").get<std::size_t>() != b.reference().size())
     throw inputError(f, ".vertices: ", j.at("vertices").get<std::size_t>(), " in the checkpoint, ",
                      b.reference().size(), " in the scene");
-  const Real scale = j.at("massScale").get<Real>();
   const bool fixed = j.at("fixed").get<bool>();
   if (b.isDeformable()) {
     const std::size_t patches = b.grain().cover.patches().size();
     if (j.at("patches").get<std::size_t>() != patches)
       throw inputError(f, ".patches: ", j.at("patches").get<std::size_t>(), " in the checkpoint, ",
                        patches, " in the scene (same mesh spacing?)");
+    const Eigen::VectorXd mass = vectorFrom(j.at("mass"), 2 * patches, f + ".mass");
+    for (Eigen::Index i = 0; i < mass.size(); ++i)
+      if (!(mass[i] >= b.trueMass()[i]))
+        throw inputError(f, ".mass[", i, "]: ", mass[i], " is below the true mass ",
+                         b.trueMass()[i]);
     const Eigen::VectorXd u = vectorFrom(j.at("u"), 2 * patches, f + ".u");
     const Eigen::VectorXd v = vectorFrom(j.at("v"), 2 * patches, f + ".v");
     const Real damping = j.at("dampingDissipation").get<Real>();
@@ -121,7 +126,7 @@ void restoreBody(const Json& j, Body& b, bool apply) {
     const auto steps = j.at("steps").get<std::size_t>();
     const bool mid = j.at("midStep").get<bool>();
     if (!apply) return;
-    b.setMassScale(scale);
+    b.setInertia(mass);
     b.setFixed(fixed);
     GrainState& s = b.grain().state;
     s.u = u, s.v = v, s.dampingDissipation = damping, s.time = time, s.steps = steps;
@@ -139,6 +144,8 @@ void restoreBody(const Json& j, Body& b, bool apply) {
     r.appliedTorque = j.at("appliedTorque").get<Real>();
     r.dampingDissipation = j.at("dampingDissipation").get<Real>();
     r.steps = j.at("steps").get<long>();
+    const Real scale = j.at("massScale").get<Real>();
+    if (!(scale >= 1)) throw inputError(f, ".massScale: must be >= 1 (got ", scale, ")");
     if (!apply) return;
     b.setMassScale(scale);
     const Real mass = b.rigid().mass, inertia = b.rigid().inertia;

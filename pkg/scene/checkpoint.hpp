@@ -10,7 +10,7 @@ namespace capnmm {
 class Scene;
 
 /// Writes, atomically: the clock, the fixed dt (if any), the energies, every body's state
-/// (grains: u, v, damping work, step counters, mass scale, fixed; rigid bodies: position,
+/// (grains: u, v, inertia per DOF, damping work, step counters, fixed; rigid bodies: position,
 /// angle, velocities, blocked DOFs, applied loads, mass scale) and, per engine, its periodic
 /// counters and an InteractionLoop's contact histories. Doubles round-trip exactly.
 void saveCheckpoint(const Scene& scene, const std::string& path);

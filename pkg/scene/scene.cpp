@@ -78,11 +78,16 @@ void Scene::scaleDensityForTimeStep(Real dt) {
   if (!(timeStepSafety > 0 && timeStepSafety <= 1))
     throw inputError("time_step_safety: must be in (0, 1] (got ", timeStepSafety, ")");
   // Each body gets half of the allowed omega^2 for its elastic and half for its contact part, so
-  // the scene's max elastic + max contact stays below (2 safety / dt)^2.
+  // the scene's max elastic + max contact stays below (2 safety / dt)^2. Grains: selective
+  // scaling of the DOFs that need it; rigid bodies: a uniform factor.
   const Real half = 0.5 * std::pow(2 * timeStepSafety / dt, 2);
   const Real kn = sceneContactStiffness(*this);
   for (auto& b : bodies_) {
     b->setMassScale(1);
+    if (b->isDeformable()) {
+      b->raiseInertia(half, kn > 0 ? 2 * springsPerPoint * kn / half : 0);
+      continue;
+    }
     const FrequencyBound f = frequencyBound(*b, kn, springsPerPoint);
     b->setMassScale(std::max<Real>(1, std::max(f.elastic, f.contact) / half * (1 + 1e-12)));
   }

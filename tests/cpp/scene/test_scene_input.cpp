@@ -3,6 +3,7 @@
 // critical bound, unknown blocked-DOF letters, non-positive density, spacing or mass scale.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 
 #include "core/errors.hpp"
@@ -67,17 +68,30 @@ TEST(SceneInput, DensityScalingReachesTheRequestedStepWithoutChangingTheWeight) 
   Scene scene;
   auto g = testing::grain(box({0, 0}, {1e-3, 1e-3}), 1e8, 0.3, 2650, 3e-4, 0);
   const Real weight = g->mass();
+  const Eigen::VectorXd trueMass = g->grain().state.mass;
   scene.addBody(g);
   testing::standardEngines(scene, 1e-5);
-  const Real dt = 20 * scene.timeStep();
+  const Real dt = 4 * scene.timeStep();
   scene.scaleDensityForTimeStep(dt);
   EXPECT_EQ(scene.timeStep(), dt);
   EXPECT_GE(scene.timeStepSafety * scene.criticalTimeStep(), dt * (1 - 1e-12));
-  // dt0 = safety 2 / sqrt(el + ct); the scaling gives max(el, ct) / f half of (2 safety / dt)^2
-  // = (el + ct) / 400, so f = 800 max(el, ct) / (el + ct), between 400 and 800.
-  EXPECT_GE(g->massScale(), 400 * (1 - 1e-9));
-  EXPECT_LE(g->massScale(), 800 * (1 + 1e-9));
   EXPECT_DOUBLE_EQ(g->mass(), weight);
+  EXPECT_EQ(g->trueMass(), trueMass);
+  // Selective: no DOF loses inertia, the light rim patches gain, and some heavy interior patch
+  // keeps its true mass; a uniform scaling would need (dt ratio)^2 = 16 or more.
+  const Eigen::VectorXd& m = g->grain().state.mass;
+  std::size_t untouched = 0;
+  for (Eigen::Index i = 0; i < m.size(); ++i) {
+    EXPECT_GE(m[i], trueMass[i]);
+    untouched += m[i] == trueMass[i];
+  }
+  EXPECT_GT(untouched, 0u);
+  EXPECT_GT(g->massScale(), 1);
+  EXPECT_LT(g->massScale(), 16);
+  std::printf(
+      "selective mass scaling for 4x the step: inertia / mass = %.2f, %zu of %td DOFs "
+      "unchanged\n",
+      g->massScale(), untouched, m.size());
 }
 
 }  // namespace

@@ -17,7 +17,9 @@ constexpr Real kE = 1e8;     // Young's modulus of grains and walls [Pa]
 constexpr Real kRho = 2650;  // grain density [kg/m^3]
 constexpr Real kG = 9.81;    // [m/s^2]
 
-TEST(SettlingStack, ReachesEquilibriumWithTheFloorCarryingTheWeight) {
+// Settles the stack (with the time step `stepFactor` times the automatic one, by selective
+// density scaling, if > 1) and checks equilibrium and the floor reaction; returns the steps.
+long settle(Real stepFactor) {
   Scene scene;
   scene.gravity = Vec2(0, -kG);
   const Real h = kA / 3, gap = 1e-3 * kA, phi = 0.5;  // grain-grain friction tan 0.55
@@ -52,6 +54,7 @@ TEST(SettlingStack, ReachesEquilibriumWithTheFloorCarryingTheWeight) {
   }
   auto integrator = testing::standardEngines(scene, 0.05 * h);
   integrator->damping.localDamping = 0.3;
+  if (stepFactor > 1) scene.scaleDensityForTimeStep(stepFactor * scene.timeStep());
 
   long steps = 0;
   const long maxSteps = 400000;
@@ -63,14 +66,25 @@ TEST(SettlingStack, ReachesEquilibriumWithTheFloorCarryingTheWeight) {
   // The force on the floor is the grains' push; its reaction on them is upward.
   const Real reaction = -scene.body(floor).rigid().force.y();
   std::printf(
-      "settling stack: %ld steps (dt %.3e s, %.3f s simulated), unbalanced %.2e, %zu contacts, "
+      "settling stack (dt x %.0f): %ld steps (dt %.3e s, %.3f s simulated), unbalanced %.2e, %zu "
+      "contacts, "
       "floor reaction %.6e N/m, weight %.6e N/m, ratio - 1 = %.2e\n",
-      steps, scene.timeStep(), scene.time, scene.unbalancedForce, scene.interactions.geoms.size(),
-      reaction, weight, reaction / weight - 1);
+      stepFactor, steps, scene.timeStep(), scene.time, scene.unbalancedForce,
+      scene.interactions.geoms.size(), reaction, weight, reaction / weight - 1);
   EXPECT_LT(scene.unbalancedForce, 1e-3);
   EXPECT_NEAR(reaction / weight, 1, 5e-3);
   // The upper grains rest on the lower ones: they are above the first row.
   for (int id = 6; id < 8; ++id) EXPECT_GT(scene.body(id).bound().lo.y(), 0.9 * kA);
+  return steps;
+}
+
+TEST(SettlingStack, ReachesEquilibriumWithTheFloorCarryingTheWeight) { settle(1); }
+
+// Selective density scaling (inertia added to the light rim patches only, weight unchanged)
+// allows a 3x larger step: the same equilibrium in fewer steps (measured 74 000 against
+// 187 000).
+TEST(SettlingStack, DensityScalingReachesTheSameEquilibriumInFewerSteps) {
+  EXPECT_LT(settle(3), 0.6 * settle(1));
 }
 
 }  // namespace
