@@ -65,6 +65,8 @@ const char* kindName(ContactKind k) {
   return "?";
 }
 
+}  // namespace
+
 py::dict contactToDict(const VertexEdgeGeom& g) {
   py::dict d;
   d["kind"] = kindName(g.kind);
@@ -186,8 +188,6 @@ py::dict timeStepsToDict(const py::object& vertices, Real spacing, Real youngMod
   }
   return d;
 }
-
-}  // namespace
 
 void bindCover(py::module_& m) {
   m.def("nmmCover", &coverToDict, py::arg("vertices"), py::arg("spacing"),

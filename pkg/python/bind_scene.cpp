@@ -94,12 +94,6 @@ const char* stateName(ContactState s) {
   return s == ContactState::Open ? "open" : s == ContactState::Locked ? "locked" : "sliding";
 }
 
-const char* kindName(ContactKind k) {
-  return k == ContactKind::AngleEdge    ? "angle-edge"
-         : k == ContactKind::AngleAngle ? "angle-angle"
-                                        : "edge-edge";
-}
-
 void bindBody(py::module_& m) {
   py::class_<Body, std::shared_ptr<Body>>(m, "Body",
                                           "A deformable NMM grain or a rigid polygon (C++ core)")
@@ -317,14 +311,8 @@ py::list contactList(const Scene& s) {
   for (std::size_t k = 0; k < ic.geoms.size() && k < ic.forces.size(); ++k) {
     const VertexEdgeGeom& g = ic.geoms[k];
     const ContactForce& f = ic.forces[k];
-    py::dict d;
-    d["vertexBody"] = g.vertexBody;
-    d["edgeBody"] = g.edgeBody;
-    d["kind"] = kindName(g.kind);
+    py::dict d = contactToDict(g);
     d["state"] = stateName(f.state);
-    d["point"] = vecToArray(f.point);
-    d["normal"] = vecToArray(g.normal);
-    d["gap"] = g.gap;
     d["normalForce"] = f.normalForce;
     d["shearForce"] = f.shearForce;
     d["force"] = vecToArray(f.forceOnVertexBody);

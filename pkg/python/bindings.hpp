@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "contact/vertex_edge_geom.hpp"
 #include "core/math.hpp"
 
 namespace capnmm::python {
@@ -21,6 +22,10 @@ std::vector<Vec2> pointsFromArray(const py::object& points, const std::string& f
 py::array_t<double> pointsToArray(const std::vector<Vec2>& points);
 /// A 2-vector as a new (2,) float64 array.
 py::array_t<double> vecToArray(const Vec2& v);
+
+/// A vertex-edge contact as a dict (kind as 'AngleEdge', 'AngleAngle' or 'EdgeEdge', bodies,
+/// indices, vertex, point, normal, tangent, gap, t, tangentialPosition, edgeLength, length).
+py::dict contactToDict(const VertexEdgeGeom& g);
 
 void bindGeometry(py::module_& m);
 void bindCapillary(py::module_& m);
