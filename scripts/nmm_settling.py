@@ -8,23 +8,29 @@ Run
     PYTHONPATH=build/python /usr/bin/python3 scripts/nmm_settling.py
     PYTHONPATH=build/python /usr/bin/python3 scripts/nmm_settling.py --quick --out /tmp/settle
 
-    --quick     6 grains (for CI; a few seconds); default 40 grains
+    --quick     mesh side h = 0.3 mm (for CI; a few seconds); default h = 0.15 mm
     --out DIR   output folder (default: out/nmm_settling under the repository root)
     --seed N    random seed of the grain shapes (default 1)
 
 Description
 ===========
 
-Random convex polygons (5-8 corners on a circle, diameters 0.8-1.2 mm, random orientation) are
-placed on a grid inside a box of rigid walls (a floor and two frictionless side walls), each a
-deformable NMM grain (plane strain, E = 100 MPa, nu = 0.25, rho = 2650 kg/m^3, mesh side
-h = 0.3 mm, interface friction 30 deg). Gravity pulls them down; Cundall damping 0.3 brings the
-packing to rest; selective density scaling (inertia added to the light rim patches only)
-triples the time step. A PyRunner records the history (plot.addData), a VtkRecorder writes
-ParaView files. The run stops when the unbalanced force is below 1e-3.
+Six random convex polygons (5-8 corners on a circle, diameters 0.8-1.2 mm, the longest edge
+down) are placed on a 3 x 2 grid inside a box of rigid walls (a floor and two frictionless side
+walls), each a deformable NMM grain (plane strain, E = 100 MPa, nu = 0.25, rho = 2650 kg/m^3,
+mesh side h = 0.15 mm, or 0.3 mm with --quick; interface friction 30 deg). Gravity pulls them
+down; Cundall damping 0.3 brings the packing to rest; selective density scaling (inertia added
+to the light rim patches only) triples the time step. A PyRunner records the history
+(plot.addData), a VtkRecorder writes ParaView files. The run stops when the unbalanced force
+is below 1e-3. Larger layouts run the same way but may need far more steps: a grain balanced
+on a single corner of the one below is an inverted pendulum that starts from a tiny tilt and
+topples only after many e-folding times (doc/scene.md, limits).
 
 Check (exit status 1 if it fails): with frictionless side walls the floor carries the whole
 weight of the grains, so floor reaction / total weight = 1 within 0.5 %.
+
+Larger layouts run the same way but may need far more steps: a grain balanced on a single
+corner of the one below topples very slowly under Cundall damping (doc/scene.md, limits).
 
 Outputs in DIR: history.txt (step, time, unbalanced force, floor reaction / weight, kinetic
 energy), history.png, packing.png (deformed grains coloured by their mean vertical stress,
@@ -46,7 +52,7 @@ GRAVITY = 9.81    # [m/s^2]
 
 def parse_args(argv=None):
     p = argparse.ArgumentParser(description="Deformable NMM grains settling in a box.")
-    p.add_argument("--quick", action="store_true", help="6 grains (for CI)")
+    p.add_argument("--quick", action="store_true", help="coarser mesh (for CI)")
     p.add_argument("--out", type=pathlib.Path, default=REPO / "out" / "nmm_settling",
                    metavar="DIR", help="output folder (default: %(default)s)")
     p.add_argument("--seed", type=int, default=1, help="random seed (default: %(default)s)")
@@ -85,7 +91,8 @@ def main(argv=None):
     wallMat = GrainMat(young=1e8, poisson=0.25, density=2650, frictionAngle=0.0)
 
     # 2. The box: floor and side walls, rigid and fixed.
-    columns, rows = (3, 2) if args.quick else (8, 5)
+    columns, rows = 3, 2
+    spacing = (0.3 if args.quick else 0.15) * SIZE
     width = columns * 1.25 * SIZE
     O.reset()
     plot.reset()
@@ -102,7 +109,7 @@ def main(argv=None):
             centre = np.array([(i + 0.5) * 1.25 * SIZE, (j + 0.55) * 1.25 * SIZE])
             d = SIZE * rng.uniform(0.8, 1.2)
             grains.append(Grain(random_grain(rng, centre, d), material=grainMat,
-                                spacing=0.3 * SIZE))
+                                spacing=spacing))
     O.bodies.append(grains)
     weight = sum(g.mass for g in grains) * GRAVITY
     counts = O.coverCounts()
