@@ -76,10 +76,23 @@ class Scene:
         self._core.clear()
         self.bodies = BodyContainer(self._core)
         self._engines = []
+        self._wrappers = {}  # id(Python engine) -> (engine, its core engine)
 
     @property
     def engines(self):
         return self._engines
+
+    def _sync_engines(self):
+        """Hands the core the engine list as it is now (O.engines may have been edited in
+        place); a Python engine keeps its CallbackEngine from one call to the next."""
+        core = []
+        for e in self._engines:
+            wrapper = self._wrappers.get(id(e))
+            if wrapper is None or wrapper[0] is not e:
+                wrapper = (e, _as_core_engine(e, self))
+                self._wrappers[id(e)] = wrapper
+            core.append(wrapper[1])
+        self._core.engines = core
 
     @engines.setter
     def engines(self, engines):
@@ -92,6 +105,7 @@ class Scene:
                     f"O.engines[{i}]: must be an engine, callable as engine(scene) or have "
                     f"step(scene) (got {type(e).__name__})")
         self._engines = engines
+        self._wrappers = {}
 
     iter = property(lambda self: self._core.iter, doc="steps done")
     time = property(lambda self: self._core.time, doc="simulated time [s]")
@@ -103,22 +117,23 @@ class Scene:
     @property
     def dt(self):
         """Time step [s]."""
+        self._sync_engines()
         return self._core.dt
 
     @dt.setter
     def dt(self, value):
         v = _checks.number("dt", value)
-        self._core.engines = [_as_core_engine(e, self) for e in self._engines]
+        self._sync_engines()
         self._core.dt = v
 
     def criticalTimeStep(self):
         """Stable step bound of the present bodies and engines [s] (inf if nothing moves)."""
-        self._core.engines = [_as_core_engine(e, self) for e in self._engines]
+        self._sync_engines()
         return self._core.criticalTimeStep()
 
     def densityScaling(self, dt):
         """Raises the grains' inertia (not their weight) so that dt is stable, and fixes O.dt."""
-        self._core.engines = [_as_core_engine(e, self) for e in self._engines]
+        self._sync_engines()
         self._core.scaleDensityForTimeStep(_checks.positive("dt", dt))
 
     @property
@@ -141,13 +156,13 @@ class Scene:
     def saveCheckpoint(self, path):
         """Writes the dynamic state (clock, every body's state, contact histories, engine
         counters) to a JSON file, atomically, to resume a long run with loadCheckpoint."""
-        self._core.engines = [_as_core_engine(e, self) for e in self._engines]
+        self._sync_engines()
         self._core.saveCheckpoint(str(path))
 
     def loadCheckpoint(self, path):
         """Restores a saveCheckpoint file into this scene, which the script has built the same
         way (same bodies and engines, in order); the run then continues bit for bit."""
-        self._core.engines = [_as_core_engine(e, self) for e in self._engines]
+        self._sync_engines()
         self._core.loadCheckpoint(str(path))
 
     def coverCounts(self):
@@ -165,7 +180,7 @@ class Scene:
             raise ValueError(f"n: must be an integer >= 0 (got {n!r})")
         if isinstance(progress, bool) or not isinstance(progress, int) or progress < 0:
             raise ValueError(f"progress: must be an integer >= 0 (got {progress!r})")
-        self._core.engines = [_as_core_engine(e, self) for e in self._engines]
+        self._sync_engines()
         if not progress:
             self._core.run(n)
             return
