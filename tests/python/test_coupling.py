@@ -71,3 +71,70 @@ def test_bridge_pulls_two_free_grains_together_with_opposite_forces():
     p = left.mass * left.centroidVelocity + right.mass * right.centroidVelocity
     assert np.abs(p).max() < 1e-9 * left.mass * abs(left.centroidVelocity[0])
     assert cap.waterArea == pytest.approx(area, rel=1e-6)   # the water is conserved
+
+
+def _bridge_radius(R, d, area):
+    """Closed-form meniscus radius of a two-disk bridge of `area` at gap d (doc/derivations.md
+    §1), by bisection between the neck pinch and flat menisci; None past the rupture."""
+    from reference_geometry import disk_pair, disk_pair_min_radius
+    lo = disk_pair_min_radius(R, d, 0.0) * (1 + 1e-12)
+    if disk_pair(R, d, 0.0, lo)["area_bridge"] >= area:
+        return None                                         # the neck pinches first: ruptured
+    hi = 1e3 * R
+    for _ in range(200):
+        mid = math.sqrt(lo * hi)
+        if disk_pair(R, d, 0.0, mid)["area_bridge"] < area:
+            lo = mid
+        else:
+            hi = mid
+    return math.sqrt(lo * hi)
+
+
+def test_bridge_between_separating_grains_follows_the_closed_form_until_it_breaks():
+    from reference_geometry import disk_pair
+    from capnmm import Polygon
+    d0 = 0.05 * R
+    mat = GrainMat(young=2e11, poisson=0.3, density=3000, frictionAngle=math.radians(25))
+    left = Polygon(gon720(-R - d0 / 2), material=mat)       # fixed
+    right = Polygon(gon720(R + d0 / 2), material=mat)       # driven: blocked, moving at v
+    O.bodies.append([left, right])
+    cap = CapillaryEngine(suction=TS / (0.3 * R), conserveWater=True)
+    O.engines = loop(cap)
+    step = 0.025 * R
+    O.dt = 1e-9
+    right.velocity = (step / 1e-9, 0)                       # one sample per step
+    area, checked, broke, worst = None, 0, None, [0.0, 0.0]
+    while broke is None and O.iter < 60:
+        d = right.position[0] - left.position[0] - 2 * R
+        O.run(1)                                            # solves at d, then moves the grain
+        if area is None:
+            area = cap.waterArea
+        ref_r = _bridge_radius(R, d, area)
+        bridged = cap.nMenisci == 2 and cap.areaMatched
+        if not bridged:
+            broke = d
+            break
+        assert ref_r is not None, f"bridge held at d = {d / R:.3f} R past the closed-form rupture"
+        ref = disk_pair(R, d, 0.0, ref_r)
+        f_right = right.force[0]                            # the bridge pulls it back: < 0
+        assert cap.radius == pytest.approx(ref_r, rel=1e-2)
+        assert -f_right == pytest.approx(ref["force"], rel=3e-2)
+        assert abs(left.force[0] + f_right) < 1e-12 * abs(f_right)   # Newton's third law
+        assert cap.waterArea == pytest.approx(area, rel=1e-6)
+        worst = [max(worst[0], abs(cap.radius / ref_r - 1)),
+                 max(worst[1], abs(-f_right / ref["force"] - 1))]
+        checked += 1
+    # The closed-form rupture: the gap where the pinched neck already holds the whole area.
+    lo, hi = 0.0, 2 * R
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if _bridge_radius(R, mid, area) is not None else (lo, mid)
+    print(f"pull-apart: {checked} gaps 0.05..{(broke - step) / R:.3f} R, max |r/r_ref - 1| "
+          f"{worst[0]:.2e}, max |F/F_ref - 1| {worst[1]:.2e}; broke at {broke / R:.3f} R, "
+          f"closed-form rupture {lo / R:.4f} R")
+    assert broke is not None and checked > 20
+    assert abs(broke - lo) <= step + 1e-3 * R, (broke / R, lo / R)
+
+
+def gon720(x):
+    return regularPolygon((x, 0), R, 720).vertices
