@@ -138,3 +138,30 @@ def test_bridge_between_separating_grains_follows_the_closed_form_until_it_break
 
 def gon720(x):
     return regularPolygon((x, 0), R, 720).vertices
+
+
+def test_updating_the_water_every_k_steps_converges_as_k_goes_to_1():
+    """The bridge draws two soft free grains together; the gap after a fixed time, with the water
+    re-solved every k = 20, 5, 1 steps (the loads of the last solve acting in between), tends to
+    the every-step result: the error shrinks with k, roughly in proportion (first order)."""
+    mat = GrainMat(young=1e8, poisson=0.3, density=3000, frictionAngle=math.radians(25))
+
+    def closure(k):
+        O.reset()
+        left = Grain(gon(-1.1 * R, 0), material=mat, spacing=0.5 * R)
+        right = Grain(gon(1.1 * R, 0), material=mat, spacing=0.5 * R)
+        O.bodies.append([left, right])
+        cap = CapillaryEngine(suction=TS / (0.4 * R), conserveWater=True, updatePeriod=k)
+        O.engines = loop(cap, damping=0.0)
+        O.dt = 0.5 * O.criticalTimeStep()
+        O.run(400)
+        return right.centroidDisplacement[0] - left.centroidDisplacement[0], cap.updates
+
+    (g1, n1), (g5, n5), (g20, n20) = closure(1), closure(5), closure(20)
+    e5, e20 = abs(g5 - g1), abs(g20 - g1)
+    print(f"k = 1, 5, 20: relative closure {g1:.6e}, {g5:.6e}, {g20:.6e} m; "
+          f"|g_k - g_1| / |g_1| = {e5 / abs(g1):.2e}, {e20 / abs(g1):.2e}; solves {n1}, {n5}, {n20}")
+    assert g1 < 0                                  # the grains approach
+    assert (n1, n5, n20) == (400, 80, 20)
+    assert e5 < e20 and e20 < 0.2 * abs(g1)
+    assert e20 / e5 > 2                            # error ~ k: 4x the period, >2x the error
