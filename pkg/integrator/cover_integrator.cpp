@@ -42,24 +42,11 @@ void CoverIntegrator::updateForces(GrainState& state) const {
 }
 
 void CoverIntegrator::halfKick(GrainState& s, bool first) const {
-  // Damping force d = f~ - f - c m v (v = v(n) in the first half, v(n+1) in the implicit second
-  // half); its work over the half step is d . (dt/2) v(n+1/2) (trapezoidal over the step).
+  // The damping work over a half step is d . (dt/2) v(n+1/2) (trapezoidal over the step).
   const Real h = 0.5 * dt_, alpha = damping_.localDamping, c = damping_.viscousDamping;
   Real work = 0;
-  for (Eigen::Index i = 0; i < s.v.size(); ++i) {
-    const Real m = s.mass[i];
-    if (!(m > 0)) continue;
-    const Real f = alpha > 0 ? cundallDampedForce(s.force[i], s.v[i], alpha) : s.force[i];
-    if (first) {
-      const Real d = f - s.force[i] - c * m * s.v[i];
-      s.v[i] = (1 - c * h) * s.v[i] + h * f / m;
-      work += d * h * s.v[i];
-    } else {
-      const Real vHalf = s.v[i];
-      s.v[i] = (vHalf + h * f / m) / (1 + c * h);
-      work += (f - s.force[i] - c * m * s.v[i]) * h * vHalf;
-    }
-  }
+  for (Eigen::Index i = 0; i < s.v.size(); ++i)
+    if (s.mass[i] > 0) work += dampedHalfKick(s.v[i], s.mass[i], s.force[i], h, alpha, c, first);
   s.dampingDissipation -= work;
 }
 

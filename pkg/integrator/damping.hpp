@@ -27,4 +27,20 @@ inline Real cundallDampedForce(Real f, Real v, Real alpha) {
   return f - alpha * std::abs(f) * s;
 }
 
+/// One half kick h = dt/2 of one DOF (velocity v, mass m, undamped force f) with Cundall damping
+/// alpha and mass-proportional viscous damping c: the first half of a step explicit,
+/// v = (1 - c h) v + h f~/m, the second implicit, v = (v + h f~/m) / (1 + c h). Returns the work
+/// of the damping force d = f~ - f - c m v over the half step (<= 0 when it dissipates).
+inline Real dampedHalfKick(Real& v, Real m, Real f, Real h, Real alpha, Real c, bool first) {
+  const Real fd = alpha > 0 ? cundallDampedForce(f, v, alpha) : f;
+  if (first) {
+    const Real d = fd - f - c * m * v;
+    v = (1 - c * h) * v + h * fd / m;
+    return d * h * v;
+  }
+  const Real vHalf = v;
+  v = (vHalf + h * fd / m) / (1 + c * h);
+  return (fd - f - c * m * v) * h * vHalf;
+}
+
 }  // namespace capnmm

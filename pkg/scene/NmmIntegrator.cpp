@@ -8,25 +8,6 @@
 
 namespace capnmm {
 
-namespace {
-
-// One half kick of a rigid DOF (velocity v, mass m, undamped force f) with Cundall damping
-// alpha and viscous damping c (explicit when `explicitViscous`, else implicit); returns the
-// damping work of the half step (<= 0 for dissipation).
-Real rigidHalfKick(Real& v, Real m, Real f, Real h, Real alpha, Real c, bool explicitViscous) {
-  const Real fd = alpha > 0 ? cundallDampedForce(f, v, alpha) : f;
-  const Real vOld = v;
-  if (explicitViscous) {
-    const Real d = fd - f - c * m * v;
-    v = (1 - c * h) * v + h * fd / m;
-    return d * h * v;
-  }
-  v = (v + h * fd / m) / (1 + c * h);
-  return (fd - f - c * m * v) * h * vOld;
-}
-
-}  // namespace
-
 void NmmIntegrator::action(Scene& scene) {
   validate(damping);
   const Real dt = scene.timeStep();
@@ -126,7 +107,7 @@ void NmmIntegrator::integrateRigid(Scene& scene, Body& body, Real dt) {
   const Real inertia[3] = {s.mass, s.mass, s.inertia};
   for (int k = 0; k < 3; ++k) {
     if (!free[k]) continue;
-    if (s.steps > 0) work += rigidHalfKick(*velocity[k], inertia[k], force[k], h, alpha, c, false);
+    if (s.steps > 0) work += dampedHalfKick(*velocity[k], inertia[k], force[k], h, alpha, c, false);
   }
   Vec2 freeForce{free[0] ? f.x() : 0, free[1] ? f.y() : 0};
   if (free[0] || free[1] || free[2]) {
@@ -141,7 +122,7 @@ void NmmIntegrator::integrateRigid(Scene& scene, Body& body, Real dt) {
       if (free[k]) gravity_ -= trueMass * scene.gravity[k] * moved[k];
   }
   for (int k = 0; k < 3; ++k)
-    if (free[k]) work += rigidHalfKick(*velocity[k], inertia[k], force[k], h, alpha, c, true);
+    if (free[k]) work += dampedHalfKick(*velocity[k], inertia[k], force[k], h, alpha, c, true);
   s.dampingDissipation -= work;
   if (scene.trackEnergy) damping_ += s.dampingDissipation;
   s.position += dt * s.velocity;
