@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "dynamics/contact_transfer.hpp"
+#include "scene/boundary_load.hpp"
 #include "scene/scene.hpp"
 
 namespace capnmm {
@@ -21,35 +22,13 @@ bool sameMaterial(const GrainMat& a, const GrainMat& b) {
          a.cohesion == b.cohesion;
 }
 
-void addRigidForce(RigidState& s, const Vec2& point, const Vec2& force) {
-  s.force += force;
-  s.torque += cross(point - s.position, force);
-}
-
 }  // namespace
 
 void applyContactForce(const VertexEdgeGeom& g, const ContactForce& f, Body& vb, Body& eb) {
   if (f.state == ContactState::Open) return;
-  if (vb.isDeformable()) {
-    DeformableGrain& a = vb.grain();
-    addPointForce(a.boundary.vertexWeights(static_cast<std::size_t>(g.vertexIndex)),
-                  f.forceOnVertexBody, a.state.externalForce);
-    a.state.forcesCurrent = false;
-  } else {
-    addRigidForce(vb.rigid(), g.vertex, f.forceOnVertexBody);
-  }
-  const auto i = static_cast<std::size_t>(g.edgeIndex);
-  const std::size_t j = (i + 1) % eb.current().size();
-  const Real t = footParameter(g);
-  if (eb.isDeformable()) {
-    DeformableGrain& b = eb.grain();
-    addPointForce(b.boundary.vertexWeights(i), (1 - t) * f.forceOnEdgeBody, b.state.externalForce);
-    addPointForce(b.boundary.vertexWeights(j), t * f.forceOnEdgeBody, b.state.externalForce);
-    b.state.forcesCurrent = false;
-  } else {
-    const Vec2 p = (1 - t) * eb.current()[i] + t * eb.current()[j];
-    addRigidForce(eb.rigid(), p, f.forceOnEdgeBody);
-  }
+  applyBoundaryLoad({vb.id, static_cast<std::size_t>(g.vertexIndex), 0, f.forceOnVertexBody}, vb);
+  applyBoundaryLoad(
+      {eb.id, static_cast<std::size_t>(g.edgeIndex), footParameter(g), f.forceOnEdgeBody}, eb);
 }
 
 Real InteractionLoop::contactStiffnessBound(const Scene& scene) const {

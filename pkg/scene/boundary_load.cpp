@@ -26,8 +26,10 @@ void applyBoundaryLoad(const BoundaryLoad& load, Body& body) {
   const std::size_t a = load.edge, b = (load.edge + 1) % body.current().size();
   if (body.isDeformable()) {
     DeformableGrain& g = body.grain();
-    addPointForce(g.boundary.vertexWeights(a), (1 - load.t) * load.force, g.state.externalForce);
-    addPointForce(g.boundary.vertexWeights(b), load.t * load.force, g.state.externalForce);
+    if (load.t != 1)
+      addPointForce(g.boundary.vertexWeights(a), (1 - load.t) * load.force, g.state.externalForce);
+    if (load.t != 0)
+      addPointForce(g.boundary.vertexWeights(b), load.t * load.force, g.state.externalForce);
     g.state.forcesCurrent = false;
     return;
   }
