@@ -63,6 +63,33 @@ void edgeNormals(const std::vector<Vec2>& v, std::vector<Vec2>& n) {
     n[j] = Ig2_Polygon_Polygon_VertexEdgeGeom::edgeNormal(v, j);
 }
 
+// True if edge normal m is antiparallel, within the tolerance, to one of the vertex's two edge
+// normals.
+bool antiparallel(const Vec2& m, const Vec2& nPrev, const Vec2& nNext, Real cosTol) {
+  return m.dot(nPrev) < -cosTol || m.dot(nNext) < -cosTol;
+}
+
+// The edge of q a vertex x next to q's corner is paired with: of the corner's two edges, the one
+// antiparallel to an edge of the vertex (two flats in contact whose ends nearly coincide), even
+// if the other is marginally nearer; else `best`. Without this a tiny slip of one flat along the
+// other turns the end contacts onto the corner's sloping edge and tilts their normals.
+int parallelEdgeAtCorner(const Ig2_Polygon_Polygon_VertexEdgeGeom& ig, Real cosTol, const Vec2& x,
+                         const Vec2& nPrev, const Vec2& nNext, const std::vector<Vec2>& q,
+                         const Vec2* normalsQ, int best) {
+  const std::size_t nq = q.size(), j = static_cast<std::size_t>(best);
+  if (antiparallel(normalsQ[j], nPrev, nNext, cosTol)) return best;
+  const Vec2 e = q[next(j, nq)] - q[j];
+  const Real s = (x - q[j]).dot(e) / e.squaredNorm();  // foot parameter on edge j
+  std::size_t other;
+  if (s <= ig.cornerTolerance)
+    other = prev(j, nq);
+  else if (s >= 1 - ig.cornerTolerance)
+    other = next(j, nq);
+  else
+    return best;
+  return antiparallel(normalsQ[other], nPrev, nNext, cosTol) ? static_cast<int>(other) : best;
+}
+
 // Contacts of p's vertices against q's edges (normalsP, normalsQ: their edge normals), appended
 // to out. A vertex farther than reach from q's bounding box along an axis is skipped without the
 // signed distance, which is at least as large (q's edges lie in the box; a deformed q need not be
@@ -105,6 +132,7 @@ void vertexPass(const Ig2_Polygon_Polygon_VertexEdgeGeom& ig, Real cosTol,
           (facing < 0 || distance[j] < distance[static_cast<std::size_t>(facing)]))
         facing = static_cast<int>(j);
     if (facing >= 0) best = facing;
+    best = parallelEdgeAtCorner(ig, cosTol, x, nPrev, nNext, q, normalsQ, best);
     const std::size_t j = static_cast<std::size_t>(best);
     const Vec2 q0 = q[j], q1 = q[next(j, nq)];
     Candidate c;
@@ -135,6 +163,22 @@ void vertexPass(const Ig2_Polygon_Polygon_VertexEdgeGeom& ig, Real cosTol,
     }
     out.push_back(c);
   }
+}
+
+// True if the vertex's unclamped foot lies on its edge (not beyond an end).
+bool footOnEdge(const VertexEdgeGeom& g) {
+  return g.tangentialPosition >= 0 && g.tangentialPosition <= g.edgeLength;
+}
+
+// Which of two mutual-corner contacts stays: true for u. At the end of two overlapping flats
+// (both EdgeEdge) the overlap ends at the vertex whose foot lies on the other flat; that choice
+// only changes when the slip changes sign, so the contact keeps its shear history. Otherwise
+// (and on a tie) the contact with the larger gap, A's on a tie.
+bool keptOfMutualCorners(const VertexEdgeGeom& u, const VertexEdgeGeom& v) {
+  if (u.kind == ContactKind::EdgeEdge && v.kind == ContactKind::EdgeEdge &&
+      footOnEdge(u) != footOnEdge(v))
+    return footOnEdge(u);
+  return !(v.gap > u.gap);
 }
 
 }  // namespace
@@ -189,10 +233,7 @@ void Ig2_Polygon_Polygon_VertexEdgeGeom::append(const std::vector<Vec2>& a, cons
     for (std::size_t v = nA; v < c.size(); ++v) {
       if (c[u].nearVertex != c[v].geom.vertexIndex || c[v].nearVertex != c[u].geom.vertexIndex)
         continue;
-      if (c[v].geom.gap > c[u].geom.gap)
-        keep[u] = 0;
-      else
-        keep[v] = 0;
+      keep[keptOfMutualCorners(c[u].geom, c[v].geom) ? v : u] = 0;
     }
   for (std::size_t u = 0; u < c.size(); ++u)
     if (keep[u]) out.push_back(c[u].geom);

@@ -22,8 +22,12 @@ namespace capnmm {
 ///    (the paper's decomposition into two angle-edge contacts); length = half the overlap.
 ///  - AngleAngle: the foot of p lies within cornerTolerance * edge length of an edge end.
 ///  - AngleEdge: otherwise.
-/// When a vertex of A and a vertex of B each land next to the other (mutual corners) only the
-/// contact with the larger gap is kept (A's on a tie). Output order: A's vertices by index, then
+/// A vertex next to a corner of the other polygon whose edge is antiparallel to one of the
+/// corner's two edges is paired with that edge (flats in contact keep their normal when they
+/// slip a little). When a vertex of A and a vertex of B each land next to the other (mutual
+/// corners) only one contact is kept: at the end of two overlapping flats the one whose foot
+/// lies on the other flat (the overlap's real end; stable while the slip keeps its sign), else
+/// the one with the larger gap (A's on a tie). Output order: A's vertices by index, then
 /// B's. Vertices are the current positions, anticlockwise, convex.
 class Ig2_Polygon_Polygon_VertexEdgeGeom {
  public:

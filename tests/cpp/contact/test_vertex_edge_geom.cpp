@@ -75,6 +75,54 @@ TEST(VertexEdgeGeom, EdgeEdgeGivesTwoContactsAtOverlapEnds) {
   }
 }
 
+// Two regular 36-gons stacked flat on flat (vertex 0 at 5 deg, so edges face up and down),
+// pressed delta together, the upper one slipped by s along the flats: the flats' ends nearly
+// coincide, yet both contacts are the flats' (normal vertical, gap -delta). For s tan(10 deg) <
+// delta an end vertex is marginally nearer the corner's sloping edge, which once tilted these
+// contacts by 10 deg and turned friction phi into phi - 10 deg.
+TEST(VertexEdgeGeom, FlatsSlippedByAHairKeepTheirFlatNormal) {
+  const Real delta = 1e-9, inradius = std::cos(kPi / 36);
+  std::vector<Vec2> gon;
+  for (int k = 0; k < 36; ++k) gon.push_back(unitAt(kPi / 36 + k * kPi / 18));
+  for (Real s : {1e-11, -1e-11, 1e-10, -1e-10, 1e-7, -1e-7}) {
+    const auto upper = moved(gon, 0, Vec2(s, 2 * inradius - delta));
+    const auto c = Ig2_Polygon_Polygon_VertexEdgeGeom{}(gon, 0, upper, 1);
+    ASSERT_EQ(c.size(), 2u) << "s = " << s;
+    for (const VertexEdgeGeom& g : c) {
+      EXPECT_EQ(g.kind, ContactKind::EdgeEdge) << "s = " << s;
+      EXPECT_NEAR(std::abs(g.normal.y()), 1, kTol) << "s = " << s;
+      EXPECT_NEAR(g.gap, -delta, kTol) << "s = " << s;
+    }
+  }
+}
+
+// The same flats slipping on: at each end of the overlap the kept contact is the vertex whose
+// foot lies on the other flat, whatever round-off-sized difference in depth the two end
+// vertices have; so the contacts (and their shear histories) stay the same while the slip grows.
+// Keeping the deeper of the two made the choice flip with noise and reset the friction.
+TEST(VertexEdgeGeom, SlippingFlatsKeepTheSameContacts) {
+  const Real delta = 1e-9, inradius = std::cos(kPi / 36);
+  std::vector<Vec2> gon;
+  for (int k = 0; k < 36; ++k) gon.push_back(unitAt(kPi / 36 + k * kPi / 18));
+  for (Real sign : {1.0, -1.0}) {
+    std::set<std::tuple<int, int, int, int>> first;
+    for (int step = 1; step <= 6; ++step) {
+      auto upper = moved(gon, 0, Vec2(sign * step * 1e-10, 2 * inradius - delta));
+      const Real tilt = (step % 2 ? 1 : -1) * 1e-13;  // depth noise at the ends, +-1e-13
+      for (auto& v : upper) v.y() += tilt * v.x();
+      std::set<std::tuple<int, int, int, int>> keys;
+      for (const VertexEdgeGeom& g : Ig2_Polygon_Polygon_VertexEdgeGeom{}(gon, 0, upper, 1)) {
+        keys.insert({g.vertexBody, g.vertexIndex, g.edgeBody, g.edgeIndex});
+        EXPECT_GE(g.tangentialPosition, 0) << "foot beyond the edge, step " << step;
+        EXPECT_LE(g.tangentialPosition, g.edgeLength) << "foot beyond the edge, step " << step;
+      }
+      ASSERT_EQ(keys.size(), 2u);
+      if (step == 1) first = keys;
+      EXPECT_EQ(keys, first) << "slip " << sign * step << "e-10: the contacts changed";
+    }
+  }
+}
+
 // A triangle with a 60-degree corner at (1 - e, 1 - e), symmetric about the diagonal, against
 // the corner (1, 1) of the unit square: one angle-angle contact, the shallower of the two
 // mutual vertex contacts: vertex (1, 1) at depth sqrt(2) e sin(30 deg) in the triangle.
