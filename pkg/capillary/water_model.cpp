@@ -91,7 +91,6 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
     if (!n.overlapping) gaps.push_back(n), gapPairs.emplace_back(i, j);
   }
   cells_ = std::make_unique<PoreCells>(bodies_, gaps, gapPairs, void_, *frame_, extent_);
-  cellFit_.assign(cells_->cells().size(), {0, std::numeric_limits<Real>::infinity()});
 
   if (options_.poreArea) {
     poreArea_ = options_.poreArea;
@@ -371,7 +370,7 @@ ClipperLib::IntPoint WaterModel::airProbe(const Meniscus& m) const {
 }
 
 IntPaths WaterModel::pocketAir(const Distribution& d, const Pocket& pocket,
-                               const AabbGrid& bridgeGrid, bool fine, bool* dry) const {
+                               const AabbGrid& bridgeGrid, bool fine, bool* holdsWater) const {
   const auto& cells = cells_->cells();
   IntPaths air;
   Aabb box = cells[static_cast<std::size_t>(pocket.cells.front())].box;
@@ -382,15 +381,21 @@ IntPaths WaterModel::pocketAir(const Distribution& d, const Pocket& pocket,
   }
   for (int t : pocket.openThroats)
     for (const auto& p : cells_->throats()[static_cast<std::size_t>(t)].slit) air.push_back(p);
-  IntPaths cut;
+  IntPaths water;
   for (int k : bridgeGrid.query(box))
-    cut.push_back(frame_->toPath(fine ? fineRing(d, k) : coarseRing(d, k)));
-  if (dry) *dry = cut.empty();
+    water.push_back(frame_->toPath(fine ? fineRing(d, k) : coarseRing(d, k)));
+  const IntPaths whole = unite(air);
+  IntPaths left = water.empty() ? whole : subtract(whole, water);
+  if (holdsWater)
+    *holdsWater = !water.empty() && frame_->area(left) < (1 - 1e-9) * frame_->area(whole);
   // Throat cuts overshoot into the bodies: remove the solids again.
-  if (!pocket.openThroats.empty())
+  if (!pocket.openThroats.empty()) {
+    IntPaths solids;
     for (int b : bodyGrid_->query(box))
-      cut.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(b)].shape.vertices()));
-  return cut.empty() ? unite(air) : subtract(unite(air), cut);
+      solids.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(b)].shape.vertices()));
+    left = subtract(left, solids);
+  }
+  return left;
 }
 
 bool WaterModel::anyDiskFits(const IntPaths& air, Real radius) const {
@@ -466,24 +471,14 @@ void WaterModel::fillPores(Real radius, Distribution& d) const {
                  diskClearOfBridges(cell.deepPoint, radius, d, bridgeGrid, -1);
         }))
       continue;
-    // The exact test on the pocket's air, bridges polygonised coarsely; a dry single cell
-    // depends on r alone, so its answers are cached.
-    bool dry = false;
-    const IntPaths coarse = pocketAir(d, pocket, bridgeGrid, false, &dry);
-    dry = dry && members.size() == 1;
-    auto& fit = cellFit_[static_cast<std::size_t>(members.front())];
-    bool fits;
-    if (dry && radius <= fit.first) {
-      fits = true;
-    } else if (dry && radius >= fit.second) {
-      fits = false;
-    } else {
-      fits = anyDiskFits(coarse, radius);
-      if (dry) (fits ? fit.first : fit.second) = radius;
-    }
-    if (fits) continue;
+    // The exact test on the pocket's air, bridges polygonised coarsely. Water gets only into
+    // a pocket that some bridge's water already reaches: one closed by non-wetting walls (a
+    // grain in the corner of a dry box) stays air whatever its size.
+    bool holdsWater = false;
+    const IntPaths coarse = pocketAir(d, pocket, bridgeGrid, false, &holdsWater);
+    if (!holdsWater || anyDiskFits(coarse, radius)) continue;
     // Filled: its water is the air left by the bridges as counted (fine polygons).
-    const IntPaths water = dry ? coarse : pocketAir(d, pocket, bridgeGrid, true, nullptr);
+    const IntPaths water = pocketAir(d, pocket, bridgeGrid, true, nullptr);
     d.area += frame_->area(domainShape_ ? intersect(water, domain_) : water);
     for (int c : members) d.filledCell[static_cast<std::size_t>(c)] = 1;
     for (IntRegion& r : regions(water)) d.filled.push_back(std::move(r));

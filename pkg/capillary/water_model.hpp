@@ -73,8 +73,10 @@ class WaterModel {
     std::vector<int> openThroats;
   };
   std::vector<Pocket> pockets(const Distribution& d) const;
+  /// The pocket's air: its cells (and open throats) less the bridges' water; `holdsWater`
+  /// (optional) tells whether some bridge's water lies in the pocket.
   IntPaths pocketAir(const Distribution& d, const Pocket& pocket, const AabbGrid& bridgeGrid,
-                     bool fine, bool* dry) const;
+                     bool fine, bool* holdsWater) const;
   bool anyDiskFits(const IntPaths& air, Real radius) const;
   /// A point on the air side of a meniscus, to find the pore cell it faces.
   ClipperLib::IntPoint airProbe(const Meniscus& m) const;
@@ -105,8 +107,6 @@ class WaterModel {
   bool poreIsEnclosure_ = false;  ///< pore space = cells enclosed by bodies (no domain given)
   std::vector<long long> openingThroats_;  ///< pairs whose throat joins open and enclosed cells
   mutable std::unordered_map<long long, PairNeck> necks_;
-  /// Per cell: largest r known to fit an air disk, smallest known not to (dry cells) [m].
-  mutable std::vector<std::pair<Real, Real>> cellFit_;
 };
 
 }  // namespace capnmm

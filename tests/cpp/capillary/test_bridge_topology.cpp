@@ -53,6 +53,31 @@ TEST(BridgeTopology, BayClosedByASpanningMeniscusFillsAndBalances) {
   }
 }
 
+TEST(BridgeTopology, PocketClosedByNonWettingWallsStaysAir) {
+  // Two touching disks in the corner of a dry box (theta = pi walls, touching each other): the
+  // pocket between disk 0 and the two walls holds no air disk above r = R (sqrt 2 - 1)^2 =
+  // 0.172 R, but no meniscus and no water reaches it, so it stays air. At r = 0.2 R (below the
+  // 0.25 R of the pocket between both disks and the floor) the water is the disks' bridge alone:
+  // the same area and forces as without the walls, and no force on the walls.
+  const Real R = 1e-5, t = 0.5 * R, r = 0.2 * R;
+  std::vector<CapillaryBody> bodies = {
+      scene::polygonBody(reference::regularPolygon(Vec2(R, R), R, 720), 0, "grain 0"),
+      scene::polygonBody(reference::regularPolygon(Vec2(3 * R, R), R, 720), 0, "grain 1")};
+  const CapillaryResult alone = CapillarySolver(bodies, CapillaryOptions{}).solveRadius(r);
+  bodies.push_back(scene::polygonBody(scene::squareRing(-t, -t, 6 * R, 0), kPi, "floor", true));
+  bodies.push_back(scene::polygonBody(scene::squareRing(-t, 0, 0, 4 * R), kPi, "wall", true));
+  const CapillaryResult boxed = CapillarySolver(bodies, CapillaryOptions{}).solveRadius(r);
+  EXPECT_EQ(boxed.menisci.size(), alone.menisci.size());
+  EXPECT_LT(relErr(boxed.waterArea, alone.waterArea), 1e-9);
+  for (int i = 0; i < 2; ++i)
+    EXPECT_LT((boxed.bodies[i].force - alone.bodies[i].force).norm(),
+              1e-9 * alone.bodies[i].force.norm());
+  for (int i = 2; i < 4; ++i) {
+    EXPECT_EQ(boxed.bodies[i].force.norm(), 0) << "body " << i;
+    EXPECT_EQ(boxed.bodies[i].wettedLength, 0) << "body " << i;
+  }
+}
+
 TEST(BridgeTopology, SaturationOfAnOpenClusterCountsOnlyTheEnclosedPore) {
   // No domain: the pore space is the bay the grains and their 0-2 throat enclose. Once it is
   // full, water outside the mouth must not push Sr above 1.
