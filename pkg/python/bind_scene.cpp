@@ -242,6 +242,9 @@ void bindEngines(py::module_& m) {
   py::class_<Engine, std::shared_ptr<Engine>>(m, "Engine", "one stage of every step")
       .def_readwrite("dead", &Engine::dead)
       .def_readwrite("label", &Engine::label)
+      .def_readwrite("execTime", &Engine::execTime,
+                     "action() wall time while O.timingEnabled [ns] (set 0 to reset)")
+      .def_readwrite("execCount", &Engine::execCount, "action() calls while O.timingEnabled")
       .def("__repr__", [](const Engine& e) { return "<" + e.className() + ">"; });
   py::class_<PeriodicEngine, Engine, std::shared_ptr<PeriodicEngine>>(m, "PeriodicEngine")
       .def_readwrite("iterPeriod", &PeriodicEngine::iterPeriod)
@@ -346,6 +349,7 @@ void bindScene(py::module_& m) {
           "gravity", [](const Scene& s) { return vecToArray(s.gravity); },
           [](Scene& s, const py::object& g) { s.gravity = vecFrom(g, "gravity"); })
       .def_readwrite("trackEnergy", &Scene::trackEnergy)
+      .def_readwrite("timingEnabled", &Scene::timingEnabled)
       .def_property_readonly("energy", [](const Scene& s) { return energyDict(s.energy); })
       .def_readonly("unbalancedForce", &Scene::unbalancedForce)
       .def("saveCheckpoint", &saveCheckpoint, py::arg("path"))

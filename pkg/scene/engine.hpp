@@ -29,6 +29,9 @@ class Engine {
 
   bool dead = false;  ///< skipped when true
   std::string label;  ///< user's name for it
+  /// Wall time spent in action() while Scene::timingEnabled (YADE's execTime) [ns].
+  long long execTime = 0;
+  long execCount = 0;  ///< calls of action() while Scene::timingEnabled [-]
 };
 
 /// PeriodicEngine: runs every iterPeriod steps and/or every virtPeriod of simulated time; with

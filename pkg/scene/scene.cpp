@@ -2,6 +2,7 @@
 #include "scene/scene.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "core/errors.hpp"
@@ -105,8 +106,19 @@ void Scene::run(long count) {
 }
 
 void Scene::step() {
-  for (const auto& e : engines)
-    if (e && !e->dead && e->isActivated(*this)) e->action(*this);
+  for (const auto& e : engines) {
+    if (!e || e->dead || !e->isActivated(*this)) continue;
+    if (!timingEnabled) {
+      e->action(*this);
+      continue;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    e->action(*this);
+    e->execTime += std::chrono::duration_cast<std::chrono::nanoseconds>(
+                       std::chrono::steady_clock::now() - start)
+                       .count();
+    ++e->execCount;
+  }
   time += timeStep();
   ++iter;
 }

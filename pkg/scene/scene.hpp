@@ -80,6 +80,9 @@ class Scene {
   /// Contact springs that may load one boundary point at once (see coupledTimeStep) [-].
   Real springsPerPoint = 2;
   bool trackEnergy = false;  ///< NmmIntegrator fills `energy` when true (costs one element pass)
+  /// step() adds each engine's action() wall time to Engine::execTime / execCount when true
+  /// (YADE's O.timingEnabled; two clock reads per engine and step).
+  bool timingEnabled = false;
   EnergyTracker energy;
   InteractionContainer interactions;
   /// Mean |net force| of the free patches and rigid bodies over the mean |contact force| (YADE's

@@ -213,6 +213,16 @@ class CapillaryEngine:
         """Solves so far."""
         return self._core.updates
 
+    @property
+    def execTime(self):
+        """Wall time of this engine's steps while O.timingEnabled [ns]."""
+        return self._core.execTime
+
+    @property
+    def execCount(self):
+        """Steps this engine ran while O.timingEnabled."""
+        return self._core.execCount
+
     def __getattr__(self, name):
         if name in CapillaryEngine._RESULTS:
             r = self.__dict__["_core"].result

@@ -153,6 +153,16 @@ class Scene:
     def trackEnergy(self, value):
         self._core.trackEnergy = _checks.flag("trackEnergy", value)
 
+    @property
+    def timingEnabled(self):
+        """When True, each C++ engine adds its wall time to ``execTime`` [ns] and its calls to
+        ``execCount`` (YADE's O.timingEnabled); Python callables in O.engines are not timed."""
+        return self._core.timingEnabled
+
+    @timingEnabled.setter
+    def timingEnabled(self, value):
+        self._core.timingEnabled = _checks.flag("timingEnabled", value)
+
     def saveCheckpoint(self, path):
         """Writes the dynamic state (clock, every body's state, contact histories, engine
         counters) to a JSON file, atomically, to resume a long run with loadCheckpoint."""
