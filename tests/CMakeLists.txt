@@ -33,3 +33,7 @@ set_target_properties(capnmm_bench_capillary PROPERTIES RUNTIME_OUTPUT_DIRECTORY
 add_executable(capnmm_bench_nmm ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_nmm.cpp)
 target_link_libraries(capnmm_bench_nmm PRIVATE capnmm_scene)
 set_target_properties(capnmm_bench_nmm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CAPNMM_BIN_DIR})
+
+add_executable(capnmm_bench_coupled ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_coupled.cpp)
+target_link_libraries(capnmm_bench_coupled PRIVATE capnmm_scene)
+set_target_properties(capnmm_bench_coupled PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CAPNMM_BIN_DIR})
