@@ -236,6 +236,46 @@ void bindFunctors(py::module_& m) {
       .def(py::init<>())
       .def_property_readonly("totalSlipWork",
                              &Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty::totalSlipWork);
+  using Pendular = Law2_VertexEdgeGeom_ContactPhys_PendularCapillary;
+  py::class_<PendularBridge>(m, "PendularBridge", "one pendular liquid bridge of the last step")
+      .def_readonly("body1", &PendularBridge::body1)
+      .def_readonly("body2", &PendularBridge::body2)
+      .def_readonly("gap", &PendularBridge::gap)
+      .def_readonly("radius1", &PendularBridge::radius1)
+      .def_readonly("radius2", &PendularBridge::radius2)
+      .def_readonly("force", &PendularBridge::force)
+      .def_readonly("ruptureGap", &PendularBridge::ruptureGap)
+      .def_readonly("filling1", &PendularBridge::filling1)
+      .def_readonly("filling2", &PendularBridge::filling2)
+      .def_property_readonly("normal", [](const PendularBridge& b) { return vecToArray(b.normal); })
+      .def_property_readonly("point1", [](const PendularBridge& b) { return vecToArray(b.point1); })
+      .def_property_readonly("point2", [](const PendularBridge& b) { return vecToArray(b.point2); })
+      .def_property_readonly("forceOnBody1",
+                             [](const PendularBridge& b) { return vecToArray(b.forceOnBody1); });
+  py::class_<Pendular, std::shared_ptr<Pendular>>(
+      m, "Law2_VertexEdgeGeom_ContactPhys_PendularCapillary",
+      "Coulomb penalty contacts plus one closed-form pendular bridge per body pair")
+      .def(py::init<>())
+      .def_readwrite("suction", &Pendular::suction)
+      .def_readwrite("surfaceTension", &Pendular::surfaceTension)
+      .def_property_readonly("meniscusRadius", &Pendular::meniscusRadius)
+      .def_property_readonly("detectionReach", &Pendular::detectionReach)
+      .def_property_readonly("totalSlipWork",
+                             [](const Pendular& l) { return l.penalty.totalSlipWork(); })
+      .def_property_readonly("bridges", &Pendular::bridges)
+      .def_property_readonly("nBridges", [](const Pendular& l) { return l.bridges().size(); })
+      .def_static("separation", [](const py::object& a, const py::object& b) {
+        return Pendular::separation(pointsFromArray(a, "a"), pointsFromArray(b, "b"));
+      });
+  py::class_<PendularBridgeForce>(m, "PendularBridgeForce", "closed-form two-disk bridge")
+      .def_readonly("valid", &PendularBridgeForce::valid)
+      .def_readonly("force", &PendularBridgeForce::force)
+      .def_readonly("height", &PendularBridgeForce::height)
+      .def_readonly("filling1", &PendularBridgeForce::filling1)
+      .def_readonly("filling2", &PendularBridgeForce::filling2)
+      .def_readonly("ruptureGap", &PendularBridgeForce::ruptureGap);
+  m.def("pendularBridge", &pendularBridge, py::arg("R1"), py::arg("R2"), py::arg("theta1"),
+        py::arg("theta2"), py::arg("gap"), py::arg("r"), py::arg("Ts"));
 }
 
 void bindEngines(py::module_& m) {
@@ -261,7 +301,8 @@ void bindEngines(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("geom", &InteractionLoop::geom)
       .def_readwrite("phys", &InteractionLoop::phys)
-      .def_readwrite("law", &InteractionLoop::law);
+      .def_readwrite("law", &InteractionLoop::law)
+      .def_readwrite("pendularLaw", &InteractionLoop::pendularLaw);
   py::class_<NmmIntegrator, Engine, std::shared_ptr<NmmIntegrator>>(m, "NmmIntegrator")
       .def(py::init<>())
       .def_property(

@@ -39,9 +39,14 @@ Real InteractionLoop::contactStiffnessBound(const Scene& scene) const {
   return stiffest ? phys(*stiffest, *stiffest).kn : 0;
 }
 
+Real InteractionLoop::detectionReach() const {
+  return pendularLaw ? std::max(geom.reach, pendularLaw->detectionReach()) : geom.reach;
+}
+
 void InteractionLoop::action(Scene& scene) {
   geom.validate();
   phys.validate();
+  if (pendularLaw) pendularLaw->validate();
   InteractionContainer& ic = scene.interactions;
   // The edge normals of every body's boundary, once per step (flat, body i from first[i]).
   const auto& bodies = scene.bodies();
@@ -54,10 +59,12 @@ void InteractionLoop::action(Scene& scene) {
       normals[first[i] + j] =
           Ig2_Polygon_Polygon_VertexEdgeGeom::edgeNormal(bodies[i]->current(), j);
   ic.geoms.clear();
+  std::vector<std::pair<int, int>> movable;  // the pairs with a movable body
   for (const auto& [i, j] : ic.potentialPairs) {
     const Body& a = scene.body(i);
     const Body& b = scene.body(j);
     if (a.fixed() && b.fixed()) continue;
+    if (pendularLaw) movable.emplace_back(i, j);
     geom.append(a.current(), normals.data() + first[static_cast<std::size_t>(i)], i, b.current(),
                 normals.data() + first[static_cast<std::size_t>(j)], j, ic.geoms);
   }
@@ -73,10 +80,11 @@ void InteractionLoop::action(Scene& scene) {
       last = phys(mv, me), lastV = &mv, lastE = &me;
     ic.phys.push_back(last);
   }
-  ic.forces = law.applyAll(ic.geoms, ic.phys);
+  ic.forces = penaltyLaw().applyAll(ic.geoms, ic.phys);
   for (std::size_t k = 0; k < ic.geoms.size(); ++k)
     applyContactForce(ic.geoms[k], ic.forces[k], scene.body(ic.geoms[k].vertexBody),
                       scene.body(ic.geoms[k].edgeBody));
+  if (pendularLaw) pendularLaw->applyBridges(scene, movable);
   if (!scene.trackEnergy) return;
   Real e = 0;
   for (std::size_t k = 0; k < ic.geoms.size(); ++k) {
@@ -85,7 +93,7 @@ void InteractionLoop::action(Scene& scene) {
       e += 0.5 * ic.forces[k].shearForce * ic.forces[k].shearForce / ic.phys[k].ks;
   }
   scene.energy.contact = e;
-  scene.energy.friction = law.totalSlipWork();
+  scene.energy.friction = penaltyLaw().totalSlipWork();
 }
 
 }  // namespace capnmm

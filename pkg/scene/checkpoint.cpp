@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <utility>
 
 #include "core/errors.hpp"
 #include "io/json_io.hpp"
@@ -76,12 +78,17 @@ Json engineJson(const Engine& e) {
     j["periodic"] = {{"iterLast", p->iterLast}, {"virtLast", p->virtLast}, {"nDone", p->nDone}};
   if (const auto* loop = dynamic_cast<const InteractionLoop*>(&e)) {
     Json contacts = Json::array();
-    for (const auto& [k, h] : loop->law.histories())
+    for (const auto& [k, h] : loop->penaltyLaw().histories())
       contacts.push_back({k.vertexBody, k.vertexIndex, k.edgeBody, k.edgeIndex, h.shearForce,
                           h.tangentialPosition, h.slip, h.slipWork,
                           h.state == ContactState::Sliding ? 2 : 1});
     j["contacts"] = contacts;
-    j["slipWork"] = loop->law.totalSlipWork();
+    j["slipWork"] = loop->penaltyLaw().totalSlipWork();
+    if (loop->pendularLaw) {
+      Json bridges = Json::array();
+      for (const auto& [a, b] : loop->pendularLaw->bridgePairs()) bridges.push_back({a, b});
+      j["bridges"] = bridges;
+    }
   }
   return j;
 }
@@ -181,7 +188,18 @@ void restoreEngine(const Json& j, Engine& e, std::size_t index, bool apply) {
       histories[k] = h;
     }
     const Real slipWork = j.at("slipWork").get<Real>();
-    if (apply) loop->law.restore(histories, slipWork);
+    if (j.contains("bridges") != static_cast<bool>(loop->pendularLaw))
+      throw inputError(f, ".bridges: pendular law ", j.contains("bridges") ? "present" : "absent",
+                       " in the checkpoint, ", loop->pendularLaw ? "present" : "absent",
+                       " in the scene");
+    std::set<std::pair<int, int>> bridges;
+    if (loop->pendularLaw)
+      for (const Json& p : j.at("bridges")) {
+        if (!p.is_array() || p.size() != 2) throw inputError(f, ".bridges: entries of 2 ids");
+        bridges.insert({p[0].get<int>(), p[1].get<int>()});
+      }
+    if (apply) loop->penaltyLaw().restore(histories, slipWork);
+    if (apply && loop->pendularLaw) loop->pendularLaw->restoreBridges(bridges);
   }
 }
 

@@ -36,6 +36,7 @@ from .mechanics import (
     InteractionLoop,
     Ip2_GrainMat_GrainMat_ContactPhys,
     Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty,
+    Law2_VertexEdgeGeom_ContactPhys_PendularCapillary,
     NmmIntegrator,
     PyRunner,
     VtkRecorder,
@@ -53,5 +54,6 @@ __all__ = [
     "intersectionArea", "signedArea", "__version__", "GrainMat", "Grain", "ForceResetter",
     "AabbCollider", "InteractionLoop", "Ig2_Polygon_Polygon_VertexEdgeGeom",
     "Ip2_GrainMat_GrainMat_ContactPhys", "Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty",
-    "NmmIntegrator", "PyRunner", "VtkRecorder", "plot",
+    "Law2_VertexEdgeGeom_ContactPhys_PendularCapillary", "NmmIntegrator", "PyRunner",
+    "VtkRecorder", "plot",
 ]

@@ -141,23 +141,47 @@ def Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty(**kw):
                        "Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty", kw)
 
 
+def Law2_VertexEdgeGeom_ContactPhys_PendularCapillary(suction, surfaceTension=0.07275, **kw):
+    """The Coulomb penalty law plus one closed-form pendular liquid bridge per body pair (the
+    classic pairwise DEM capillary law, no fusion): suction [Pa] > 0, surfaceTension [N/m] > 0.
+
+    A bridge forms when two bodies touch and holds until their gap exceeds the rupture gap at
+    this suction; bodies are disks of their area-equivalent radius at the polygons' real gap;
+    walls and bodies with contactAngle >= pi/2 get none. After a step, ``bridges`` lists them
+    (body1, body2, gap, force, ruptureGap, filling1, filling2, normal, point1, point2,
+    forceOnBody1) and ``nBridges`` counts them. Use it in InteractionLoop's list of laws.
+    """
+    law = _capnmm.Law2_VertexEdgeGeom_ContactPhys_PendularCapillary()
+    law.suction = _checks.positive("suction", suction)
+    law.surfaceTension = _checks.positive("surfaceTension", surfaceTension)
+    return _configured(law, "Law2_VertexEdgeGeom_ContactPhys_PendularCapillary", kw)
+
+
 def _single(functors, kind, owner):
     functors = list(functors)
     if len(functors) != 1 or not isinstance(functors[0], kind):
-        raise ValueError(f"{owner}: needs a list of one {kind.__name__} (got {functors!r})")
+        names = " or ".join(k.__name__ for k in (kind if isinstance(kind, tuple) else (kind,)))
+        raise ValueError(f"{owner}: needs a list of one {names} (got {functors!r})")
     return functors[0]
 
 
 def InteractionLoop(geoms=None, physs=None, laws=None, **kw):
-    """Ig2 -> Ip2 -> Law2 over the collider's pairs (YADE's three lists, one functor each)."""
+    """Ig2 -> Ip2 -> Law2 over the collider's pairs (YADE's three lists, one functor each); the
+    law is Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty (kept as ``law``) or
+    Law2_VertexEdgeGeom_ContactPhys_PendularCapillary (kept as ``pendularLaw``)."""
     loop = _capnmm.InteractionLoop()
     if geoms is not None:
         loop.geom = _single(geoms, _capnmm.Ig2_Polygon_Polygon_VertexEdgeGeom, "InteractionLoop.geoms")
     if physs is not None:
         loop.phys = _single(physs, _capnmm.Ip2_GrainMat_GrainMat_ContactPhys, "InteractionLoop.physs")
     if laws is not None:
-        loop.law = _single(laws, _capnmm.Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty,
-                           "InteractionLoop.laws")
+        law = _single(laws, (_capnmm.Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty,
+                             _capnmm.Law2_VertexEdgeGeom_ContactPhys_PendularCapillary),
+                      "InteractionLoop.laws")
+        if isinstance(law, _capnmm.Law2_VertexEdgeGeom_ContactPhys_PendularCapillary):
+            loop.pendularLaw = law
+        else:
+            loop.law = law
     return _configured(loop, "InteractionLoop", kw)
 
 
