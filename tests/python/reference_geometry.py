@@ -288,6 +288,38 @@ def polygon_pair_wedge(R, n, gap, r, Ts=0.07275, iterations=200):
     }
 
 
+def polygon_flat_pair_bridge(R, n, r, Ts=0.07275, iterations=200):
+    """Bridge between two regular n-gons pressed flat to flat (an edge of each faces the other),
+    theta = 0.
+
+    Polygon 1: vertices R unit(pi/n + 2 pi k / n) about (0, 0), so edge 0 is the flat of length
+    L = 2 R sin(pi/n) at x = a = R cos(pi/n); polygon 2: its mirror about (2a, 0). By symmetry
+    the meniscus centre is (a, y0) with dist((a, y0), polygon 1) = r (bisection; the distance
+    grows with y0). Cutting along the contact plane x = a: the two menisci pull with Ts each and
+    the water between the flat's end and the meniscus with Sm over 2 (y0 - r - L/2), while the
+    pressed flat itself is solid, not water:
+        F_contact = 2 Ts + 2 Sm (y0 - r - L/2) = 2 Ts y0 / r - Sm L.
+    With a film of water between the flats (a gap, however thin) the flat is wetted and
+        F_film = 2 Ts y0 / r.
+    Returns dict(y0, contact (closest point on polygon 1), flat (L), force_contact, force_film).
+    """
+    P1 = regular_polygon((0.0, 0.0), R, n, phase=math.pi / n)
+    a = R * math.cos(math.pi / n)
+    flat = 2.0 * R * math.sin(math.pi / n)
+    lo, hi = 0.0, 4.0 * (R + r)
+    for _ in range(iterations):
+        mid = 0.5 * (lo + hi)
+        if distance_to_polygon(np.array([a, mid]), P1)[0] < r:
+            lo = mid
+        else:
+            hi = mid
+    y0 = 0.5 * (lo + hi)
+    _, q = distance_to_polygon(np.array([a, y0]), P1)
+    Sm = Ts / r
+    return {"y0": y0, "contact": q, "flat": flat, "valid": y0 - r > 0.5 * flat,
+            "force_contact": 2.0 * Ts * y0 / r - Sm * flat, "force_film": 2.0 * Ts * y0 / r}
+
+
 def polygon_pore_inscribed_radius_2x2(R, n):
     """Central pore of four regular n-gons at (+-R, +-R): distance from the pore centre."""
     # direction 225 deg from the polygon at (R, R); the support distance of a regular n-gon
