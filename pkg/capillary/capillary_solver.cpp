@@ -135,7 +135,10 @@ CapillaryResult CapillarySolver::solveWaterArea(Real target, std::optional<Real>
   const RootResult root =
       brent(excess, ascending ? xOld : x, ascending ? fOld : f, ascending ? x : xOld,
             ascending ? f : fOld, options_.rootTolerance, kAreaTolerance * target);
-  CapillaryResult out = model_->evaluate(std::exp(root.x));
+  // Where the area jumps across the target, a bridge would need more water than there is (one
+  // forming across a gap, or stretched past rupture): take the side without it.
+  const bool jump = std::abs(root.fx) > 1e-6 * target && root.fx > 0 && root.fxOther < 0;
+  CapillaryResult out = model_->evaluate(std::exp(jump ? root.xOther : root.x));
   out.iterations = evaluations;
   out.areaMatched = std::abs(out.waterArea - target) <= 1e-6 * target;
   return out;

@@ -61,10 +61,13 @@ struct CapillaryResult {
   /// domain, else the void that bodies enclose (a box); water outside it (around a free
   /// cluster) counts in waterArea but not in Sr.
   std::optional<Real> saturation;
-  int nMenisci = 0;         ///< menisci left after fusion
-  Real chi = 0;             ///< sum wetted length / sum perimeter over grains [-]
-  int iterations = 0;       ///< water-area evaluations of the root finder (0: fixed r)
-  bool areaMatched = true;  ///< false when the target lies in a jump of area(r)
+  int nMenisci = 0;    ///< menisci left after fusion
+  Real chi = 0;        ///< sum wetted length / sum perimeter over grains [-]
+  int iterations = 0;  ///< water-area evaluations of the root finder (0: fixed r)
+  /// false when the target lies in a jump of area(r): the bridge that would need more water than
+  /// there is (forming across a gap, or stretched past rupture) is left out, and waterArea is
+  /// below the target.
+  bool areaMatched = true;
   std::vector<BodyCapillaryResult> bodies;
   std::vector<MeniscusResult> menisci;
   std::vector<WaterPolygon> water;  ///< the water distribution

@@ -14,6 +14,8 @@ namespace capnmm {
 struct RootResult {
   Real x = 0;           ///< best abscissa found
   Real fx = 0;          ///< f(x)
+  Real xOther = 0;      ///< the final bracket's other end (f of the other sign, or x itself)
+  Real fxOther = 0;     ///< f(xOther)
   int evaluations = 0;  ///< calls of f (bracketing included)
   bool bracketed = false;
 };
@@ -26,8 +28,8 @@ RootResult brent(F&& f, Real a, Real fa, Real b, Real fb, Real xTol, Real fTol,
                  int maxIterations = 200) {
   RootResult out;
   out.bracketed = true;
-  if (fa == 0) return {a, fa, 0, true};
-  if (fb == 0) return {b, fb, 0, true};
+  if (fa == 0) return {a, fa, a, fa, 0, true};
+  if (fb == 0) return {b, fb, b, fb, 0, true};
   Real c = a, fc = fa, d = b - a, e = d;
   for (int it = 0; it < maxIterations; ++it) {
     if ((fb > 0) == (fc > 0)) c = a, fc = fa, d = e = b - a;
@@ -69,8 +71,8 @@ RootResult brent(F&& f, Real a, Real fa, Real b, Real fb, Real xTol, Real fTol,
     ++out.evaluations;
   }
   // Return the end of the final bracket with the smaller residual.
-  if (std::abs(fc) < std::abs(fb)) return {c, fc, out.evaluations, true};
-  return {b, fb, out.evaluations, true};
+  if (std::abs(fc) < std::abs(fb)) return {c, fc, b, fb, out.evaluations, true};
+  return {b, fb, c, fc, out.evaluations, true};
 }
 
 }  // namespace capnmm

@@ -67,6 +67,27 @@ TEST(VolumeControl, WarmStartNeedsFewerIterationsThanColdStart) {
   EXPECT_LT(relErr(solver.waterAreaAt(warm.radius), next), 1e-6);
 }
 
+TEST(VolumeControl, WaterTooLittleForTheOnlyBridgeLeavesItOut) {
+  // Two disks a gap d apart hold a bridge only from r = d/2 + d^2/(8R), and then at least the
+  // area of the pinched bridge: a smaller target lies in the jump of area(r). The bridge cannot
+  // form (or, stretched to this gap, has ruptured): no menisci, no water, no forces; a target
+  // above the pinched area is matched.
+  const Real d = 0.2 * kR;
+  const CapillarySolver solver(scene::polygonPair(kR, 720, d, 0), CapillaryOptions{});
+  const Real onset = d / 2 + d * d / (8 * kR);
+  const Real pinched = solver.waterAreaAt(onset * (1 + 1e-4));
+  ASSERT_GT(pinched, 0);
+  const CapillaryResult none = solver.solveWaterArea(0.5 * pinched);
+  EXPECT_FALSE(none.areaMatched);
+  EXPECT_EQ(none.nMenisci, 0);
+  EXPECT_EQ(none.waterArea, 0);
+  for (const auto& b : none.bodies) EXPECT_EQ(b.force.norm(), 0);
+  const CapillaryResult held = solver.solveWaterArea(2 * pinched);
+  EXPECT_TRUE(held.areaMatched);
+  EXPECT_EQ(held.nMenisci, 2);
+  EXPECT_LT(relErr(held.waterArea, 2 * pinched), 1e-6);
+}
+
 TEST(VolumeControl, FixedRadiusSolveReportsNoIterations) {
   const CapillarySolver solver = clusterSolver();
   EXPECT_EQ(solver.solveRadius(0.1 * kR).iterations, 0);
