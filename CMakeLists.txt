@@ -69,6 +69,7 @@ capnmm_add_library(capnmm_dynamics dynamics capnmm_integrator capnmm_contact)
 capnmm_add_library(capnmm_capillary capillary capnmm_geometry capnmm_polyclipping)
 capnmm_add_library(capnmm_io io capnmm_capillary nlohmann_json::nlohmann_json)
 capnmm_add_library(capnmm_scene scene capnmm_dynamics capnmm_io)
+capnmm_add_library(capnmm_skeleton skeleton capnmm_geometry)
 
 # CLI: build/bin/capnmm
 file(GLOB CAPNMM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/pkg/cli/*.cpp)
@@ -81,7 +82,7 @@ set_target_properties(capnmm_cli PROPERTIES OUTPUT_NAME capnmm RUNTIME_OUTPUT_DI
 # Python package: build/python/capnmm/{*.py, _capnmm*.so}
 file(GLOB CAPNMM_MODULE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/pkg/python/*.cpp)
 pybind11_add_module(_capnmm MODULE NO_EXTRAS ${CAPNMM_MODULE_SOURCES})
-target_link_libraries(_capnmm PRIVATE capnmm_scene)
+target_link_libraries(_capnmm PRIVATE capnmm_scene capnmm_skeleton)
 target_compile_definitions(_capnmm PRIVATE CAPNMM_VERSION="${PROJECT_VERSION}")
 set_target_properties(_capnmm PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CAPNMM_PYTHON_DIR})
 

@@ -5,7 +5,7 @@ find_package(GTest REQUIRED)
 
 file(GLOB_RECURSE CAPNMM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/test_*.cpp)
 add_executable(capnmm_tests ${CAPNMM_TEST_SOURCES})
-target_link_libraries(capnmm_tests PRIVATE capnmm_io capnmm_cover capnmm_integrator capnmm_contact capnmm_dynamics capnmm_scene GTest::gtest GTest::gtest_main)
+target_link_libraries(capnmm_tests PRIVATE capnmm_io capnmm_cover capnmm_integrator capnmm_contact capnmm_dynamics capnmm_scene capnmm_skeleton GTest::gtest GTest::gtest_main)
 target_include_directories(capnmm_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
 set_target_properties(capnmm_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CAPNMM_BIN_DIR})
 

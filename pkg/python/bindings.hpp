@@ -31,5 +31,6 @@ void bindGeometry(py::module_& m);
 void bindCapillary(py::module_& m);
 void bindCover(py::module_& m);
 void bindScene(py::module_& m);
+void bindSkeleton(py::module_& m);
 
 }  // namespace capnmm::python

@@ -13,4 +13,5 @@ PYBIND11_MODULE(_capnmm, m) {
   capnmm::python::bindCapillary(m);
   capnmm::python::bindCover(m);
   capnmm::python::bindScene(m);
+  capnmm::python::bindSkeleton(m);
 }

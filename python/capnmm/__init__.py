@@ -42,7 +42,7 @@ from .mechanics import (
     VtkRecorder,
 )
 from .scene import BodyContainer, Scene
-from . import plot
+from . import pack, plot
 
 O = Scene()
 """The default scene (YADE's Omega)."""
@@ -55,5 +55,5 @@ __all__ = [
     "AabbCollider", "InteractionLoop", "Ig2_Polygon_Polygon_VertexEdgeGeom",
     "Ip2_GrainMat_GrainMat_ContactPhys", "Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty",
     "Law2_VertexEdgeGeom_ContactPhys_PendularCapillary", "NmmIntegrator", "PyRunner",
-    "VtkRecorder", "plot",
+    "VtkRecorder", "pack", "plot",
 ]

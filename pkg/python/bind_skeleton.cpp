@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+// bind_skeleton.cpp: the grading (GrainSizeDistribution) and the skeleton generator.
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "skeleton/grading.hpp"
+#include "skeleton/skeleton_generator.hpp"
+
+namespace capnmm::python {
+
+void bindSkeleton(py::module_& m) {
+  py::class_<GrainSizeDistribution>(
+      m, "GrainSizeDistribution",
+      "Target grading: mass fraction passing against the area-equivalent diameter [m].")
+      .def_static("logNormal", &GrainSizeDistribution::logNormal, py::arg("d50"), py::arg("cu"),
+                  py::arg("truncation") = 2.0,
+                  "Log-normal by mass with median d50 [m] and d60/d10 = cu, truncated at "
+                  "`truncation` standard deviations.")
+      .def_static("tabulated", &GrainSizeDistribution::tabulated, py::arg("sizes"),
+                  py::arg("passing"),
+                  "Passing curve: sizes [m] increasing, passing fractions from 0 to 1.")
+      .def("sizeAtPassing", py::vectorize(&GrainSizeDistribution::sizeAtPassing), py::arg("p"),
+           "Size [m] at mass fraction passing p.")
+      .def("passingAtSize", py::vectorize(&GrainSizeDistribution::passingAtSize), py::arg("d"),
+           "Mass fraction passing at size d [m].")
+      .def_property_readonly("minSize", &GrainSizeDistribution::minSize, "[m]")
+      .def_property_readonly("maxSize", &GrainSizeDistribution::maxSize, "[m]")
+      .def_property_readonly("meanGrainArea", &GrainSizeDistribution::meanGrainArea,
+                             "mean grain area by number [m^2]");
+
+  py::class_<Skeleton>(m, "Skeleton", "A generated soil skeleton (see generateSkeleton).")
+      .def_property_readonly(
+          "grains",
+          [](const Skeleton& s) {
+            py::list out;
+            for (const auto& g : s.grains) out.append(pointsToArray(g));
+            return out;
+          },
+          "list of (N, 2) arrays, anticlockwise [m]")
+      .def_readonly("sizes", &Skeleton::sizes, "area-equivalent diameters [m]")
+      .def_readonly("porosity", &Skeleton::porosity)
+      .def_readonly("d10", &Skeleton::d10, "[m]")
+      .def_readonly("d50", &Skeleton::d50, "[m]")
+      .def_readonly("d60", &Skeleton::d60, "[m]")
+      .def_readonly("cellAreaError", &Skeleton::cellAreaError)
+      .def_readonly("newtonIterations", &Skeleton::newtonIterations);
+
+  m.def(
+      "generateSkeleton",
+      [](const GrainSizeDistribution& grading, Real width, Real height, Real porosity,
+         std::uint64_t seed, int relaxations, Real minEdge) {
+        SkeletonOptions o;
+        o.width = width, o.height = height, o.porosity = porosity, o.seed = seed;
+        o.relaxations = relaxations, o.minEdge = minEdge;
+        py::gil_scoped_release release;
+        return generateSkeleton(grading, o);
+      },
+      py::arg("grading"), py::arg("width"), py::arg("height"), py::arg("porosity"),
+      py::arg("seed") = 0, py::arg("relaxations") = 10, py::arg("minEdge") = 0.1,
+      "Random convex grains following `grading` in the box [0, width] x [0, height] [m] at the "
+      "target porosity; deterministic for a seed. Raises ValueError naming a bad option.");
+  m.def("sizeAtMassPassing", &sizeAtMassPassing, py::arg("sizes"), py::arg("p"),
+        "Size [m] at mass fraction passing p of grains of the given sizes (mass ~ d^2).");
+}
+
+}  // namespace capnmm::python

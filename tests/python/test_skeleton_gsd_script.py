@@ -1,0 +1,29 @@
+"""scripts/skeleton_gsd.py --quick: the skeletons of specimens A and B pass the script's own
+check (porosity, d50, d60/d10 targets) and its outputs are written; results.json agrees with the
+targets it claims to meet."""
+
+import json
+import os
+import pathlib
+import subprocess
+import sys
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+
+
+def test_quick_run_meets_targets_and_writes_outputs(tmp_path):
+    run = subprocess.run([sys.executable, str(REPO / "scripts" / "skeleton_gsd.py"), "--quick",
+                          "--out", str(tmp_path)], capture_output=True, text=True, timeout=300,
+                         env=dict(os.environ, MPLBACKEND="Agg"))
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "check ok" in run.stdout
+    results = json.loads((tmp_path / "results.json").read_text())
+    for name, cu in (("A", 2.7), ("B", 1.3)):
+        r = results[name]
+        assert abs(r["porosity"] - 0.21) <= 0.01
+        assert abs(r["d50"] / 0.053e-3 - 1) <= 0.05
+        assert abs(r["cu"] / cu - 1) <= 0.10
+        assert r["cu"] == r["d60"] / r["d10"]
+        assert r["grains"] > 50
+    for name in ("packing.png", "gsd.png"):
+        assert (tmp_path / name).stat().st_size > 1000, name
