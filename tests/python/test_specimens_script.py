@@ -1,0 +1,43 @@
+# SPDX-License-Identifier: MIT
+# test_specimens_script.py: runs scripts/specimens.py --quick and checks the physics of its water
+# retention curves: more water at lower suction, chi rising towards 1, the menisci giving way to
+# filled pores near saturation.
+import json
+import os
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+SCRIPT = REPO / "scripts" / "specimens.py"
+TARGETS = (0.035, 0.35, 0.65, 0.95)   # the --quick saturations
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("specimens")
+    env = dict(os.environ, MPLBACKEND="Agg", PYTHONDONTWRITEBYTECODE="1")
+    proc = subprocess.run([sys.executable, str(SCRIPT), "--quick", "--out", str(out)], env=env,
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, f"script failed ({proc.returncode}):\n{proc.stdout}\n{proc.stderr}"
+    with open(out / "results.json") as f:
+        return dict(out=out, data=json.load(f), stdout=proc.stdout)
+
+
+@pytest.mark.parametrize("name", ["A", "B"])
+def test_swcc_is_consistent_and_physical(run, name):
+    r = run["data"][name]
+    assert abs(r["porosity"] - 0.21) < 0.01
+    c = {k: np.array(v, dtype=float) for k, v in r["swcc"].items()}
+    n = len(TARGETS)
+    assert all(len(v) == n for v in c.values())
+    # Each point is a consistent (Sr, Sm) pair within a jump of area(r) of its target.
+    assert np.all(np.abs(c["saturation"] - TARGETS) < 0.01)
+    assert np.all(np.diff(c["suction"]) < 0)           # wetter = lower suction
+    assert np.all(np.diff(c["chi"]) > 0) and c["chi"][-1] > 0.9 and np.all(c["chi"] < 1)
+    assert c["n_menisci"][-1] < 0.5 * c["n_menisci"].max()   # pores fill near saturation
+    for sr in ("3.5", "35", "65", "95"):
+        assert (run["out"] / f"water_{name}_{sr}.png").stat().st_size > 10_000
