@@ -29,9 +29,6 @@ topples only after many e-folding times (doc/scene.md, limits).
 Check (exit status 1 if it fails): with frictionless side walls the floor carries the whole
 weight of the grains, so floor reaction / total weight = 1 within 0.5 %.
 
-Larger layouts run the same way but may need far more steps: a grain balanced on a single
-corner of the one below topples very slowly under Cundall damping (doc/scene.md, limits).
-
 Outputs in DIR: history.txt (step, time, unbalanced force, floor reaction / weight, kinetic
 energy), history.png, packing.png (deformed grains coloured by their mean vertical stress,
 contact forces as lines between grain centres), results.json, vtk/*.vtu and *.pvd.
