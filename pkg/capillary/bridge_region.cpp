@@ -32,10 +32,55 @@ void closestVertexEdge(const ConvexPolygon& p, const BoundaryWalk& pw, const Con
   }
 }
 
+// The crossings of p's boundary with q's boundary pushed out by `band` (each edge moved along
+// its outward normal, consecutive ones joined at their mitre), with p's boundary parameters.
+std::vector<std::pair<Vec2, Real>> bandCrossings(const ConvexPolygon& p, const BoundaryWalk& pw,
+                                                 const ConvexPolygon& q, Real band) {
+  std::vector<Vec2> pushed(q.size());
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    const Vec2 a = q.normal((k + q.size() - 1) % q.size()), b = q.normal(k);
+    pushed[k] = q.vertex(k) + band * (a + b) / (1 + a.dot(b));
+  }
+  std::vector<std::pair<Vec2, Real>> out;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t k = 0; k < pushed.size(); ++k)
+      for (const Vec2& x : intersectSegments(p.vertex(i), p.vertex(i + 1), pushed[k],
+                                             pushed[(k + 1) % pushed.size()], 0.0))
+        out.emplace_back(x, pw.atEdgePoint(i, x));
+  return out;
+}
+
+// Two bodies within `band` of each other: the two ends of the touching stretch, each a point on
+// both boundaries (the crossing on one paired with the nearest crossing on the other); empty
+// unless each boundary crosses the other's band exactly twice.
+std::vector<NeckPoint> bandNeck(const ConvexPolygon& first, const BoundaryWalk& firstWalk,
+                                const ConvexPolygon& second, const BoundaryWalk& secondWalk,
+                                Real band) {
+  const auto onFirst = bandCrossings(first, firstWalk, second, band);
+  const auto onSecond = bandCrossings(second, secondWalk, first, band);
+  if (onFirst.size() != 2 || onSecond.size() != 2) return {};
+  std::vector<NeckPoint> out;
+  for (const auto& [x, s] : onFirst) {
+    const auto& y = (onSecond[0].first - x).squaredNorm() <= (onSecond[1].first - x).squaredNorm()
+                        ? onSecond[0]
+                        : onSecond[1];
+    out.push_back({x, y.first, s, y.second});
+  }
+  if ((out[0].onSecond - out[1].onSecond).squaredNorm() == 0) return {};
+  return out;
+}
+
 }  // namespace
 
 PairNeck computeNeck(const ConvexPolygon& first, const BoundaryWalk& firstWalk,
-                     const ConvexPolygon& second, const BoundaryWalk& secondWalk) {
+                     const ConvexPolygon& second, const BoundaryWalk& secondWalk,
+                     Real contactTolerance) {
+  // Within the tolerance the bodies touch wherever their boundaries are closer than it (slightly
+  // apart, or overlapping at one end of a face and a hair apart at the other).
+  if (contactTolerance > 0 && first.aabb().inflated(contactTolerance).overlaps(second.aabb())) {
+    auto ends = bandNeck(first, firstWalk, second, secondWalk, contactTolerance);
+    if (!ends.empty()) return PairNeck{true, std::move(ends), 0};
+  }
   PairNeck neck;
   const Real tol = 1e-12 * (first.aabb().hi - first.aabb().lo).norm();
   for (std::size_t i = 0; i < first.size(); ++i)

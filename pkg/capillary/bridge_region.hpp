@@ -30,8 +30,12 @@ struct PairNeck {
   Real gap = 0;  ///< distance between the bodies (0 when touching or overlapping) [m]
 };
 
+/// The neck of two bodies. Bodies closer than contactTolerance [m] (but not overlapping) touch:
+/// their neck is where each boundary leaves the other's band of that width, as for an overlap,
+/// so a film of water thinner than the tolerance between two faces is not water.
 PairNeck computeNeck(const ConvexPolygon& first, const BoundaryWalk& firstWalk,
-                     const ConvexPolygon& second, const BoundaryWalk& secondWalk);
+                     const ConvexPolygon& second, const BoundaryWalk& secondWalk,
+                     Real contactTolerance = 0);
 
 /// A meniscus: a circular arc from its contact on `first` clockwise about its centre to its
 /// contact on `second`. The water lies ahead of the first contact along first's anticlockwise

@@ -2,6 +2,7 @@
 #include "capillary/capillary_solver.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "capillary/root_finder.hpp"
 #include "capillary/water_model.hpp"
@@ -29,6 +30,9 @@ void validateOptions(const CapillaryOptions& o) {
     throw inputError("arc_angle_step: must be in (0, 0.5] rad (got ", o.arcAngleStep, ")");
   if (!(o.rootTolerance > 0 && o.rootTolerance < 1e-2))
     throw inputError("root_tolerance: must be in (0, 0.01) (got ", o.rootTolerance, ")");
+  if (!(o.contactTolerance >= 0) || !std::isfinite(o.contactTolerance))
+    throw inputError("contact_tolerance: must be a finite number >= 0 (got ", o.contactTolerance,
+                     " m)");
   if (o.domain) ConvexPolygon(*o.domain, "domain").area();
 }
 

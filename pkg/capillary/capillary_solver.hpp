@@ -23,6 +23,10 @@ struct CapillaryOptions {
   /// Volume control: tolerance on ln r where area(r) jumps across the target (a pore filling);
   /// elsewhere the solve stops when the area matches to 1e-7 [-].
   Real rootTolerance = 1e-7;
+  /// Bodies closer than this touch (their faces hold no film of water between them) [m]; 0:
+  /// only overlapping boundaries touch. For coupled runs, where contacts open and close by
+  /// round-off-sized gaps, a hair above the penalty overlaps (e.g. 1e-6 of the grain size).
+  Real contactTolerance = 0;
 };
 
 /// Capillary water distribution and forces for a fixed set of bodies.

@@ -124,7 +124,7 @@ const PairNeck& WaterModel::neck(int i, int j) const {
   const auto& b = bodies_[static_cast<std::size_t>(j)].shape;
   return necks_
       .emplace(key, computeNeck(a, walks_[static_cast<std::size_t>(i)], b,
-                                walks_[static_cast<std::size_t>(j)]))
+                                walks_[static_cast<std::size_t>(j)], options_.contactTolerance))
       .first->second;
 }
 

@@ -259,6 +259,8 @@ void bindCapillary(py::module_& m) {
           py::arg("poreArea") = py::none(), py::arg("domain") = py::none())
       .def_readwrite("surfaceTension", &CapillaryOptions::surfaceTension, "Ts [N/m]")
       .def_readwrite("poreArea", &CapillaryOptions::poreArea, "[m^2] or None")
+      .def_readwrite("contactTolerance", &CapillaryOptions::contactTolerance,
+                     "bodies closer than this touch: no water film between them [m]")
       .def_property(
           "domain",
           [](const CapillaryOptions& o) -> py::object {

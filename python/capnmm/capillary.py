@@ -12,9 +12,11 @@ from .bodies import Polygon
 _CONTROLS = ("radius", "suction", "waterArea")
 
 
-def _solve(bodies, control, target, surface_tension, pore_area, domain, guess_radius):
+def _solve(bodies, control, target, surface_tension, pore_area, domain, guess_radius,
+           contact_tolerance):
     """bodies: list of _capnmm.CapillaryBody; control in _CONTROLS; inputs already validated."""
     options = _capnmm.CapillaryOptions(surface_tension, pore_area, domain)
+    options.contactTolerance = contact_tolerance
     solver = _capnmm.CapillarySolver(bodies, options)
     if control == "radius":
         return solver.solveRadius(target)
@@ -24,9 +26,10 @@ def _solve(bodies, control, target, surface_tension, pore_area, domain, guess_ra
 
 
 def solve_capillary(bodies, radius=None, suction=None, water_area=None, surface_tension=0.07275,
-                    pore_area=None, domain=None, guess_radius=None):
+                    pore_area=None, domain=None, guess_radius=None, contact_tolerance=0.0):
     """Solves for the capillary water on `bodies` with exactly one of radius [m], suction [Pa]
     or water_area [m^2] given. bodies: Polygon objects or (N, 2) vertex arrays (contact angle 0).
+    contact_tolerance [m] >= 0: bodies closer than this touch (no film of water between them).
     Returns a _capnmm.CapillaryResult. Raises ValueError naming the field on bad input."""
     control, target = _checks.one_control(
         [("radius", radius), ("suction", suction), ("water_area", water_area)], "solve_capillary")
@@ -35,6 +38,7 @@ def solve_capillary(bodies, radius=None, suction=None, water_area=None, surface_
     pore_area = _checks.optional_positive("pore_area", pore_area)
     domain = _checks.optional_points("domain", domain)
     guess_radius = _checks.optional_positive("guess_radius", guess_radius)
+    contact_tolerance = _non_negative("contact_tolerance", contact_tolerance)
     if isinstance(bodies, Polygon) or isinstance(bodies, np.ndarray):
         raise ValueError("bodies: must be a list of bodies (got a single "
                          f"{type(bodies).__name__})")
@@ -50,7 +54,15 @@ def solve_capillary(bodies, radius=None, suction=None, water_area=None, surface_
         if not isinstance(b, Polygon):
             b = Polygon(_checks.points(label, b))
         converted.append(b.capillaryBody(label))
-    return _solve(converted, control, target, surface_tension, pore_area, domain, guess_radius)
+    return _solve(converted, control, target, surface_tension, pore_area, domain, guess_radius,
+                  contact_tolerance)
+
+
+def _non_negative(name, value):
+    v = _checks.number(name, value)
+    if v < 0:
+        raise ValueError(f"{name}: must be >= 0 (got {value!r})")
+    return v
 
 
 class CapillaryEngine:
@@ -79,12 +91,13 @@ class CapillaryEngine:
 
     def __init__(self, surfaceTension=0.07275, radius=None, suction=None, waterArea=None,
                  poreArea=None, domain=None, guessRadius=None, label=None, dead=False,
-                 updatePeriod=1, conserveWater=False):
+                 updatePeriod=1, conserveWater=False, contactTolerance=0.0):
         self._core = _capnmm.CapillaryEngine()
         self._control, self._target = _checks.one_control(
             [("radius", radius), ("suction", suction), ("waterArea", waterArea)],
             "CapillaryEngine")
         self._surfaceTension, self._poreArea, self._domain = 0.07275, None, None
+        self._contactTolerance = 0.0
         self.surfaceTension = surfaceTension
         self.poreArea = poreArea
         self.domain = domain
@@ -93,6 +106,7 @@ class CapillaryEngine:
         self.dead = dead
         self.updatePeriod = updatePeriod
         self.conserveWater = conserveWater
+        self.contactTolerance = contactTolerance
         self._push_control()
 
     # -- inputs ------------------------------------------------------------------------------
@@ -133,8 +147,20 @@ class CapillaryEngine:
                          doc="water area [m^2]: result after a run; setting it makes it the control")
 
     def _push_options(self):
-        self._core.options = _capnmm.CapillaryOptions(self._surfaceTension, self._poreArea,
-                                                      self._domain)
+        options = _capnmm.CapillaryOptions(self._surfaceTension, self._poreArea, self._domain)
+        options.contactTolerance = self._contactTolerance
+        self._core.options = options
+
+    @property
+    def contactTolerance(self):
+        """Bodies closer than this [m] touch: no film of water between their faces (default 0;
+        in coupled runs a hair above the penalty overlaps, e.g. 1e-6 of the grain size)."""
+        return self._contactTolerance
+
+    @contactTolerance.setter
+    def contactTolerance(self, value):
+        self._contactTolerance = _non_negative("contactTolerance", value)
+        self._push_options()
 
     @property
     def surfaceTension(self):

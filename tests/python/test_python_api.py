@@ -168,3 +168,22 @@ def test_scene_idiom_and_volume_control():
 
     O.reset()
     assert len(O.bodies) == 0 and O.engines == [] and O.iter == 0
+
+
+def test_contact_tolerance_turns_a_hairline_film_into_a_contact():
+    # Two 36-gons face to face 1e-10 R apart: a film of water between the flats pulls them
+    # together with Sm over the whole flat; within the tolerance they touch, the flat is solid,
+    # and the pull drops by exactly Sm times the flat's length 2 R sin(5 deg).
+    R = 1e-5
+    a, gap, r = R * math.cos(math.pi / 36), 1e-10 * R, 0.1 * R
+    pair = [capnmm.regularPolygon((x, 0.0), R, 36, rotation=math.pi / 36).vertices
+            for x in (-a - gap / 2, a + gap / 2)]
+    film = solve_capillary(pair, radius=r)
+    contact = solve_capillary(pair, radius=r, contact_tolerance=1e-6 * R)
+    flat = 2 * R * math.sin(math.pi / 36)
+    assert film.bodies[0].force[0] - contact.bodies[0].force[0] == pytest.approx(
+        0.07275 / r * flat, rel=1e-4)
+    with pytest.raises(ValueError, match="contact_tolerance"):
+        solve_capillary(pair, radius=r, contact_tolerance=-1.0)
+    with pytest.raises(ValueError, match="contactTolerance"):
+        CapillaryEngine(radius=r, contactTolerance=-1.0)
