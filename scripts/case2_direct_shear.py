@@ -25,7 +25,8 @@ kg/m^3, E 200 GPa, phi 0, theta 180 deg: the box stays dry). Gravity acts (its e
 the capillary forces).
 
 Each test: the capillary water at a fixed suction Sm (CapillaryEngine, re-solved every
-50 steps on the deformed grains) pulls the packing together until it is at rest;
+50 steps on the deformed grains; faces closer than 1e-6 R touch, with no film of water between
+them) pulls the packing together until it is at rest;
 then the upper box is driven at a slowly ramped speed through a shear displacement of a few
 1e-10 m, many times the elastic displacement at which the contacts across the shear plane start
 to slide. The shear force is the horizontal reaction on the fixed lower box (the moving upper
@@ -129,8 +130,11 @@ class ShearBox:
                                    [Ip2_GrainMat_GrainMat_ContactPhys()],
                                    [Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty()])]
         if suction is not None:
+            # Contacts open and close by ~1e-13 m as the flats rock: closer than 1e-6 R they
+            # touch, so no water film switches the suction on the pressed flats on and off.
             self.capillary = CapillaryEngine(suction=suction, poreArea=self.pore_area,
-                                             updatePeriod=update_period)
+                                             updatePeriod=update_period,
+                                             contactTolerance=1e-6 * R)
             engines.append(self.capillary)
         engines.append(NmmIntegrator(damping=0.3))
         O.engines = engines

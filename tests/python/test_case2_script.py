@@ -69,12 +69,12 @@ def test_wet_peak_within_10_percent_of_the_derived_reference(run):
 def test_capillary_normal_stress_in_the_loop_is_the_bridges_closed_form(run):
     # The water's pull across the shear plane at the end of the coupled run: 4 bridges of the
     # closed form. While they slide the flats rock open by ~1e-13 m over part of their length;
-    # the solver then sees a water film there, whose suction Sm adds up to ~1.2 % (the whole
-    # flat would add Sm L, 10-27 %): doc/validation.md, Case 2, limits.
+    # with the script's contact tolerance (1e-6 R) that is still contact, not a water film
+    # (without it the film's suction added up to 1.2 % here; the whole flat would add Sm L).
     for sm, sigma in zip(run["data"]["suction"], run["data"]["sigma_cap"]):
         force = rg.polygon_flat_pair_bridge(R, 36, TS / sm, Ts=TS)["force_contact"]
         assert sigma == pytest.approx(N_CROSSING * force / (8 * R * math.cos(math.pi / 36)),
-                                      rel=2e-2)
+                                      rel=2e-3)
 
 
 def test_dry_box_has_no_strength_and_the_rate_does_not_matter(run):
