@@ -17,16 +17,20 @@ Description
 
 Specimens A and B of issue 5: a 0.55 mm x 0.6 mm box, porosity 21 %, d50 = 0.053 mm and
 d60/d10 = 2.7 (A) or 1.3 (B), log-normal by mass. capnmm.pack.generate draws the grain sizes,
-fits a power diagram whose cells have the grains' areas over (1 - porosity), and shrinks each
-cell to its grain (doc/skeleton.md). Grain size d is the area-equivalent diameter sqrt(4A/pi).
+fits a power diagram whose cells have the grains' areas over (1 - porosity), and cuts each
+cell to its grain with the default cut="contact": chosen neighbours keep their shared cell edge
+and touch along it, the other edges move inward (doc/skeleton.md). Grain size d is the
+area-equivalent diameter sqrt(4A/pi).
 
 Check (exit status 1 if it fails), for every skeleton made: porosity within 1 percentage point
 of the target, d50 within 5 %, d60/d10 within 10 %.
 
-Outputs in DIR: packing.png (both skeletons, grains coloured by size), gsd.png (mass passing
-against size, achieved and target, semi-log), results.json (per specimen: grains, porosity,
-d10, d50, d60, cu, mean vertices per grain, mean longest-chord / d, run time; with the spread
-over seeds unless --quick).
+Outputs in DIR: packing.png (both skeletons, grains coloured by size, the contact network in
+red), gsd.png (mass passing against size, achieved and target, semi-log), results.json (per
+specimen: grains, porosity, d10, d50, d60, cu, mean vertices per grain, mean longest-chord / d,
+contacts, coordination number, grains without contacts, mean and least contact length / d
+(d of the smaller grain), the contact list [i, j, length], run time; with the spread over
+seeds unless --quick).
 """
 
 import argparse
@@ -68,29 +72,46 @@ def longest_chord(v):
     return max(np.linalg.norm(v[:, None, :] - v[None, :, :], axis=2).ravel())
 
 
+def contact_lengths_over_d(s):
+    """Each contact's length over the smaller grain's size."""
+    return np.array([length / min(s.sizes[i], s.sizes[j]) for i, j, length in s.contacts])
+
+
 def summary(s, seconds):
+    touching = {k for i, j, _ in s.contacts for k in (i, j)}
+    lengths = contact_lengths_over_d(s)
     return {"grains": s.count, "porosity": s.porosity, "d10": s.d10, "d50": s.d50, "d60": s.d60,
             "cu": s.cu, "verticesPerGrain": float(np.mean([len(v) for v in s.polygons])),
             "longestChordOverD": float(np.mean([longest_chord(v) / d
                                                 for v, d in zip(s.polygons, s.sizes)])),
+            "contacts": len(s.contacts), "coordination": s.coordination,
+            "grainsWithoutContacts": s.count - len(touching),
+            "meanContactLengthOverD": float(lengths.mean()) if len(lengths) else 0.0,
+            "minContactLengthOverD": float(lengths.min()) if len(lengths) else 0.0,
+            "contactList": [[i, j, length] for i, j, length in s.contacts],
             "seconds": seconds}
 
 
 def plot_packings(skeletons, path):
     import matplotlib.pyplot as plt
-    from matplotlib.collections import PolyCollection
+    from matplotlib.collections import LineCollection, PolyCollection
     fig, axes = plt.subplots(1, len(skeletons), figsize=(5 * len(skeletons), 5.3))
     for ax, (name, s) in zip(axes, skeletons.items()):
         polys = PolyCollection([v * 1e3 for v in s.polygons], array=s.sizes * 1e3, cmap="viridis",
                                edgecolors="k", linewidths=0.3)
         ax.add_collection(polys)
+        centres = np.array([v.mean(axis=0) for v in s.polygons]) * 1e3
+        ax.add_collection(LineCollection([(centres[i], centres[j]) for i, j, _ in s.contacts],
+                                         colors="r", linewidths=0.6))
         ax.plot([0, WIDTH * 1e3, WIDTH * 1e3, 0, 0], [0, 0, HEIGHT * 1e3, HEIGHT * 1e3, 0], "k-",
                 lw=0.8)
         fig.colorbar(polys, ax=ax, shrink=0.8, label="d [mm]")
         ax.set_aspect("equal")
         ax.set_xlim(-0.01, WIDTH * 1e3 + 0.01), ax.set_ylim(-0.01, HEIGHT * 1e3 + 0.01)
         ax.set_xlabel("x [mm]"), ax.set_ylabel("y [mm]")
-        ax.set_title(f"specimen {name}: {s.count} grains, porosity {100 * s.porosity:.2f} %")
+        ax.set_title(f"specimen {name}: {s.count} grains, porosity {100 * s.porosity:.2f} %,\n"
+                     f"{len(s.contacts)} contacts (red), coordination {s.coordination:.2f}",
+                     fontsize=10)
     fig.tight_layout()
     save_png(fig, path)
 
@@ -136,7 +157,8 @@ def main(argv=None):
         dn, d50, dcu = errors(s, cu)
         print(f"specimen {name}: {s.count} grains, porosity {100 * s.porosity:.3f} % "
               f"({dn:+.3f} pp), d10 {s.d10 * 1e3:.4f} mm, d50 {s.d50 * 1e3:.4f} mm ({d50:+.2f} %), "
-              f"d60 {s.d60 * 1e3:.4f} mm, cu {s.cu:.3f} ({dcu:+.2f} %), {seconds * 1e3:.0f} ms")
+              f"d60 {s.d60 * 1e3:.4f} mm, cu {s.cu:.3f} ({dcu:+.2f} %), "
+              f"{len(s.contacts)} contacts, coordination {s.coordination:.2f}, {seconds * 1e3:.0f} ms")
 
     # 2. The spread over more seeds.
     if not args.quick:
@@ -145,17 +167,20 @@ def main(argv=None):
             for seed in SPREAD_SEEDS:
                 s = capnmm.pack.generate(WIDTH, HEIGHT, POROSITY, d50=D50, cu=cu, seed=seed)
                 ok = ok and within_targets(s, cu)
-                errs.append(errors(s, cu) + (s.count,))
+                errs.append(errors(s, cu) + (s.count, s.coordination))
             e = np.array(errs)
             results[name]["spread"] = {
                 "seeds": len(SPREAD_SEEDS),
                 "maxAbsPorosityErrorPp": float(abs(e[:, 0]).max()),
                 "maxAbsD50ErrorPercent": float(abs(e[:, 1]).max()),
                 "maxAbsCuErrorPercent": float(abs(e[:, 2]).max()),
-                "grains": [int(e[:, 3].min()), int(e[:, 3].max())]}
+                "grains": [int(e[:, 3].min()), int(e[:, 3].max())],
+                "coordination": [float(e[:, 4].min()), float(e[:, 4].mean()),
+                                 float(e[:, 4].max())]}
             print(f"specimen {name}, {len(SPREAD_SEEDS)} seeds: max |error| porosity "
                   f"{abs(e[:, 0]).max():.2e} pp, d50 {abs(e[:, 1]).max():.2f} %, "
-                  f"cu {abs(e[:, 2]).max():.2f} %")
+                  f"cu {abs(e[:, 2]).max():.2f} %, coordination {e[:, 4].min():.2f} to "
+                  f"{e[:, 4].max():.2f} (mean {e[:, 4].mean():.2f})")
 
     # 3. Figures and results.
     plot_packings(skeletons, args.out / "packing.png")

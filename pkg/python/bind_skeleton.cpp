@@ -2,7 +2,10 @@
 // bind_skeleton.cpp: the grading (GrainSizeDistribution) and the skeleton generator.
 #include <pybind11/stl.h>
 
+#include <string>
+
 #include "bindings.hpp"
+#include "core/errors.hpp"
 #include "skeleton/grading.hpp"
 #include "skeleton/skeleton_generator.hpp"
 
@@ -42,23 +45,39 @@ void bindSkeleton(py::module_& m) {
       .def_readonly("d10", &Skeleton::d10, "[m]")
       .def_readonly("d50", &Skeleton::d50, "[m]")
       .def_readonly("d60", &Skeleton::d60, "[m]")
+      .def_property_readonly(
+          "contacts",
+          [](const Skeleton& s) {
+            py::list out;
+            for (const GrainContact& c : s.contacts)
+              out.append(py::make_tuple(c.first, c.second, c.length));
+            return out;
+          },
+          "touching pairs: list of (i, j, length [m]), i < j")
       .def_readonly("cellAreaError", &Skeleton::cellAreaError)
       .def_readonly("newtonIterations", &Skeleton::newtonIterations);
 
   m.def(
       "generateSkeleton",
       [](const GrainSizeDistribution& grading, Real width, Real height, Real porosity,
-         std::uint64_t seed, int relaxations, Real minEdge) {
+         std::uint64_t seed, int relaxations, Real minEdge, const std::string& cut,
+         int maxContacts) {
         SkeletonOptions o;
         o.width = width, o.height = height, o.porosity = porosity, o.seed = seed;
-        o.relaxations = relaxations, o.minEdge = minEdge;
+        o.relaxations = relaxations, o.minEdge = minEdge, o.maxContacts = maxContacts;
+        if (cut != "contact" && cut != "shrink")
+          throw inputError("cut: must be 'contact' or 'shrink' (got '", cut, "')");
+        o.cut = cut == "contact" ? GrainCut::Contact : GrainCut::Shrink;
         py::gil_scoped_release release;
         return generateSkeleton(grading, o);
       },
       py::arg("grading"), py::arg("width"), py::arg("height"), py::arg("porosity"),
       py::arg("seed") = 0, py::arg("relaxations") = 10, py::arg("minEdge") = 0.1,
+      py::arg("cut") = "contact", py::arg("maxContacts") = 4,
       "Random convex grains following `grading` in the box [0, width] x [0, height] [m] at the "
-      "target porosity; deterministic for a seed. Raises ValueError naming a bad option.");
+      "target porosity; deterministic for a seed. cut: 'contact' (chosen neighbours touch along "
+      "their shared cell edge, the other edges move inward) or 'shrink' (cells scaled, gaps). "
+      "Raises ValueError naming a bad option.");
   m.def("sizeAtMassPassing", &sizeAtMassPassing, py::arg("sizes"), py::arg("p"),
         "Size [m] at mass fraction passing p of grains of the given sizes (mass ~ d^2).");
 }

@@ -7,33 +7,6 @@ namespace capnmm {
 
 namespace {
 
-// Keeps the part of `cell` with n.x <= c; the new edge is labelled `label`. Sutherland-Hodgman
-// on one half-plane, carrying the edge labels along.
-void clipByHalfPlane(PowerCell& cell, const Vec2& n, Real c, int label, PowerCell& scratch) {
-  const std::size_t m = cell.vertices.size();
-  bool anyOut = false;
-  for (const Vec2& v : cell.vertices) anyOut = anyOut || n.dot(v) > c;
-  if (!anyOut) return;
-  scratch.vertices.clear();
-  scratch.neighbours.clear();
-  for (std::size_t k = 0; k < m; ++k) {
-    const Vec2& s = cell.vertices[k];
-    const Vec2& e = cell.vertices[(k + 1) % m];
-    const Real fs = n.dot(s) - c, fe = n.dot(e) - c;
-    const int edge = cell.neighbours[k];
-    if (fs <= 0) {
-      scratch.vertices.push_back(s);
-      scratch.neighbours.push_back(fs == 0 && fe > 0 ? label : edge);
-    }
-    if ((fs < 0 && fe > 0) || (fs > 0 && fe < 0)) {
-      scratch.vertices.push_back(s + (e - s) * (fs / (fs - fe)));
-      scratch.neighbours.push_back(fs < 0 ? label : edge);
-    }
-  }
-  if (scratch.vertices.size() < 3) scratch.vertices.clear(), scratch.neighbours.clear();
-  std::swap(cell, scratch);
-}
-
 // Uniform grid of site indices over the box, about one site per grid cell.
 struct SiteGrid {
   SiteGrid(const std::vector<Vec2>& sites, const Aabb& box) : lo(box.lo) {
@@ -99,6 +72,31 @@ std::vector<PowerCell> powerDiagram(const std::vector<Vec2>& sites,
     }
   }
   return cells;
+}
+
+void clipByHalfPlane(PowerCell& cell, const Vec2& n, Real c, int label, PowerCell& scratch) {
+  const std::size_t m = cell.vertices.size();
+  bool anyOut = false;
+  for (const Vec2& v : cell.vertices) anyOut = anyOut || n.dot(v) > c;
+  if (!anyOut) return;
+  scratch.vertices.clear();
+  scratch.neighbours.clear();
+  for (std::size_t k = 0; k < m; ++k) {
+    const Vec2& s = cell.vertices[k];
+    const Vec2& e = cell.vertices[(k + 1) % m];
+    const Real fs = n.dot(s) - c, fe = n.dot(e) - c;
+    const int edge = cell.neighbours[k];
+    if (fs <= 0) {
+      scratch.vertices.push_back(s);
+      scratch.neighbours.push_back(fs == 0 && fe > 0 ? label : edge);
+    }
+    if ((fs < 0 && fe > 0) || (fs > 0 && fe < 0)) {
+      scratch.vertices.push_back(s + (e - s) * (fs / (fs - fe)));
+      scratch.neighbours.push_back(fs < 0 ? label : edge);
+    }
+  }
+  if (scratch.vertices.size() < 3) scratch.vertices.clear(), scratch.neighbours.clear();
+  std::swap(cell, scratch);
 }
 
 Real cellArea(const PowerCell& cell) {

@@ -26,6 +26,12 @@ struct PowerCell {
 std::vector<PowerCell> powerDiagram(const std::vector<Vec2>& sites,
                                     const std::vector<Real>& weights, const Aabb& box);
 
+/// Keeps the part of `cell` with n.x <= c (Sutherland-Hodgman on one half-plane, carrying the
+/// edge labels along; the new edge is labelled `label`); cells left with fewer than 3 vertices
+/// become empty. Vertices kept are not moved, and new ones lie on the edges they cut. `scratch`
+/// is working storage.
+void clipByHalfPlane(PowerCell& cell, const Vec2& n, Real c, int label, PowerCell& scratch);
+
 /// Area of a cell [m^2] (zero for an empty cell).
 Real cellArea(const PowerCell& cell);
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "skeleton/contact_cut.hpp"
 #include "skeleton/grading.hpp"
 #include "skeleton/power_weight_fit.hpp"
 
@@ -24,6 +25,10 @@ void validate(const GrainSizeDistribution& grading, const SkeletonOptions& o) {
     throw inputError("relaxations: must be in [0, 1000] (got ", o.relaxations, ")");
   if (!(std::isfinite(o.minEdge) && o.minEdge >= 0 && o.minEdge < 0.5))
     throw inputError("minEdge: must be in [0, 0.5) (got ", o.minEdge, ")");
+  if (o.cut != GrainCut::Contact && o.cut != GrainCut::Shrink)
+    throw inputError("cut: must be Contact or Shrink (got ", static_cast<int>(o.cut), ")");
+  if (o.maxContacts < 1 || o.maxContacts > 12)
+    throw inputError("maxContacts: must be in [1, 12] (got ", o.maxContacts, ")");
   const Real side = std::min(o.width, o.height);
   if (grading.maxSize() > 0.5 * side)
     throw inputError("width, height: the largest grain (", grading.maxSize(),
@@ -43,6 +48,91 @@ void cutShortEdges(std::vector<Vec2>& v, Real minLength) {
     const Vec2 &a = v[(k + n - 1) % n], &b = v[k], &c = v[(k + 1) % n], &d = v[(k + 2) % n];
     const bool dropFirst = std::abs(cross(b - a, c - a)) <= std::abs(cross(c - b, d - b));
     v.erase(v.begin() + static_cast<long>(dropFirst ? k : (k + 1) % n));
+  }
+}
+
+// Length along which grains i and j touch: the overlap of their edges on the cell edge they
+// share (both lie on it up to round-off, so it is measured along grain i's), 0 if none.
+Real sharedLength(const std::vector<std::vector<Vec2>>& grains,
+                  const std::vector<std::vector<int>>& labels, std::size_t i, std::size_t j) {
+  const std::vector<int>&li = labels[i], &lj = labels[j];
+  const auto ei = std::find(li.begin(), li.end(), static_cast<int>(j));
+  const auto ej = std::find(lj.begin(), lj.end(), static_cast<int>(i));
+  if (ei == li.end() || ej == lj.end()) return 0;
+  const std::vector<Vec2>&a = grains[i], &b = grains[j];
+  const auto k = static_cast<std::size_t>(ei - li.begin());
+  const auto m = static_cast<std::size_t>(ej - lj.begin());
+  const Vec2 p = a[k], u = (a[(k + 1) % a.size()] - p).normalized();
+  const Real length = (a[(k + 1) % a.size()] - p).norm();
+  const Real t0 = (b[m] - p).dot(u), t1 = (b[(m + 1) % b.size()] - p).dot(u);
+  return std::max(Real(0),
+                  std::min(length, std::max(t0, t1)) - std::max(Real(0), std::min(t0, t1)));
+}
+
+// Grains of the Contact cut and, for each grain edge, its cell edge label or kCutEdge.
+// Candidate pairs (neighbours, by decreasing shared edge length over the smaller size) are
+// accepted while both grains have fewer than maxContacts and keep a free edge; the grains are
+// cut; a contact left shorter than minEdge * d is given up (both grains move that edge); the
+// choice among the candidates not yet tried is repeated with the freed places until none is added.
+void contactGrains(const std::vector<PowerCell>& cells, const std::vector<Real>& sizes,
+                   const std::vector<Real>& areas, int maxContacts, Real minEdge,
+                   std::vector<std::vector<Vec2>>& grains, std::vector<std::vector<int>>& labels) {
+  struct Candidate {
+    Real length;
+    std::size_t i, ki, j, kj;
+    enum { Untried, Active, GivenUp } state = Untried;
+  };
+  const std::size_t n = cells.size();
+  std::vector<Candidate> candidates;
+  std::vector<int> degree(n, 0), freeEdges(n, 0);
+  std::vector<std::vector<char>> fixed(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const PowerCell& c = cells[i];
+    fixed[i].assign(c.vertices.size(), 0);
+    for (std::size_t k = 0; k < c.vertices.size(); ++k) {
+      const int j = c.neighbours[k];
+      if (j < 0) fixed[i][k] = 1;  // box edges stay: grains touch the walls
+      freeEdges[i] += j >= 0;
+      if (j <= static_cast<int>(i)) continue;
+      const std::vector<int>& back = cells[static_cast<std::size_t>(j)].neighbours;
+      const auto kj = std::find(back.begin(), back.end(), static_cast<int>(i));
+      if (kj == back.end()) continue;  // a vanishing edge seen from one side only
+      const Real length = (c.vertices[(k + 1) % c.vertices.size()] - c.vertices[k]).norm() /
+                          std::min(sizes[i], sizes[static_cast<std::size_t>(j)]);
+      candidates.push_back(
+          {length, i, k, static_cast<std::size_t>(j), static_cast<std::size_t>(kj - back.begin())});
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.length > b.length; });
+  grains.assign(n, {}), labels.assign(n, {});
+  std::vector<char> stale(n, 1);
+  for (bool added = true; added;) {
+    added = false;
+    for (Candidate& c : candidates) {
+      if (c.state != Candidate::Untried || degree[c.i] >= maxContacts ||
+          degree[c.j] >= maxContacts || freeEdges[c.i] <= 1 || freeEdges[c.j] <= 1)
+        continue;
+      c.state = Candidate::Active, added = true;
+      ++degree[c.i], ++degree[c.j], --freeEdges[c.i], --freeEdges[c.j];
+      fixed[c.i][c.ki] = fixed[c.j][c.kj] = 1, stale[c.i] = stale[c.j] = 1;
+    }
+    for (bool givenUp = true; givenUp;) {
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!stale[i]) continue;
+        CutGrain g = contactCut(cells[i], fixed[i], areas[i], minEdge * sizes[i]);
+        grains[i] = std::move(g.vertices), labels[i] = std::move(g.edges), stale[i] = 0;
+      }
+      givenUp = false;
+      for (Candidate& c : candidates) {
+        if (c.state != Candidate::Active ||
+            sharedLength(grains, labels, c.i, c.j) >= minEdge * std::min(sizes[c.i], sizes[c.j]))
+          continue;
+        c.state = Candidate::GivenUp, givenUp = true;
+        --degree[c.i], --degree[c.j], ++freeEdges[c.i], ++freeEdges[c.j];
+        fixed[c.i][c.ki] = fixed[c.j][c.kj] = 0, stale[c.i] = stale[c.j] = 1;
+      }
+    }
   }
 }
 
@@ -96,20 +186,43 @@ Skeleton generateSkeleton(const GrainSizeDistribution& grading, const SkeletonOp
   }
   out.cellAreaError = fit.maxRelativeError;
 
-  // 3. Cells to grains: cut short edges, shrink about the centroid to the grain area.
-  Real solid = 0;
+  // 3. Cells to grains.
+  std::vector<Real> areas(n);
   for (std::size_t i = 0; i < n; ++i) {
-    std::vector<Vec2> v = fit.cells[i].vertices;
-    cutShortEdges(v, o.minEdge * sizes[i]);
-    const Real area = v.empty() ? 0 : signedArea(v);
-    if (!(area > 0))
+    areas[i] = 0.25 * kPi * sizes[i] * sizes[i];
+    if (!(cellArea(fit.cells[i]) > 0))
       throw std::runtime_error("generateSkeleton: power cell " + std::to_string(i) + " is empty");
-    const Real scale = std::min(Real(1), std::sqrt(0.25 * kPi * sizes[i] * sizes[i] / area));
-    const Vec2 c = ringCentroid(v);
-    for (Vec2& p : v) p = c + scale * (p - c);
-    solid += scale * scale * area;
-    out.sizes.push_back(areaEquivalentDiameter(scale * scale * area));
-    out.grains.push_back(std::move(v));
+  }
+  out.grains.resize(n);
+  if (o.cut == GrainCut::Contact) {
+    std::vector<std::vector<int>> labels;
+    contactGrains(fit.cells, sizes, areas, o.maxContacts, std::max(o.minEdge, Real(1e-6)),
+                  out.grains, labels);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::vector<int> across;
+      for (int j : labels[i])
+        if (j > static_cast<int>(i)) across.push_back(j);
+      std::sort(across.begin(), across.end());
+      for (int j : across)
+        if (const Real length = sharedLength(out.grains, labels, i, static_cast<std::size_t>(j));
+            length > 0)
+          out.contacts.push_back({static_cast<int>(i), j, length});
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) {
+      std::vector<Vec2> v = fit.cells[i].vertices;
+      cutShortEdges(v, o.minEdge * sizes[i]);
+      const Real scale = std::min(Real(1), std::sqrt(areas[i] / signedArea(v)));
+      const Vec2 c = ringCentroid(v);
+      for (Vec2& p : v) p = c + scale * (p - c);
+      out.grains[i] = std::move(v);
+    }
+  }
+  Real solid = 0;
+  for (const std::vector<Vec2>& v : out.grains) {
+    const Real area = signedArea(v);
+    solid += area;
+    out.sizes.push_back(areaEquivalentDiameter(area));
   }
   out.porosity = 1 - solid / boxArea;
   out.d10 = sizeAtMassPassing(out.sizes, 0.1);

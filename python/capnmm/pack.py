@@ -25,10 +25,14 @@ class Skeleton:
     sizes: (count,) area-equivalent diameters [m]. porosity: achieved 1 - solid area / box area.
     d10, d50, d60 [m] and cu = d60 / d10: achieved, from the grains (grading() convention).
     target: the GrainSizeDistribution aimed at. cellAreaError: max relative error of the
-    power-diagram cell areas (the fit behind the sizes). seed: the seed used.
+    power-diagram cell areas (the fit behind the sizes). seed, cut: as given to generate().
+    contacts: touching pairs, a list of (i, j, length [m]) with i < j (grains i and j share a
+    segment of that length on the power-cell edge between them; none with cut="shrink"). Contacts
+    with the box walls are not listed.
+    coordination: mean contacts per grain, 2 len(contacts) / count.
     """
 
-    def __init__(self, core, target, width, height, seed):
+    def __init__(self, core, target, width, height, seed, cut):
         self.polygons = [np.asarray(g) for g in core.grains]
         for g in self.polygons:
             g.setflags(write=False)
@@ -38,13 +42,19 @@ class Skeleton:
         self.d10, self.d50, self.d60 = core.d10, core.d50, core.d60
         self.cu = core.d60 / core.d10
         self.cellAreaError = core.cellAreaError
+        self.contacts = core.contacts
         self.target = target
-        self.width, self.height, self.seed = width, height, seed
+        self.width, self.height, self.seed, self.cut = width, height, seed, cut
 
     @property
     def count(self):
         """Number of grains."""
         return len(self.polygons)
+
+    @property
+    def coordination(self):
+        """Mean number of contacts per grain."""
+        return 2 * len(self.contacts) / self.count
 
     def grading(self):
         """(sizes ascending [m], mass fraction passing after each grain): see grading()."""
@@ -52,7 +62,7 @@ class Skeleton:
 
     def __repr__(self):
         return (f"Skeleton({self.count} grains, porosity={self.porosity:.4f}, "
-                f"d50={self.d50:.4g} m, cu={self.cu:.3f})")
+                f"d50={self.d50:.4g} m, cu={self.cu:.3f}, coordination={self.coordination:.2f})")
 
 
 def grain_sizes(polygons):
@@ -113,16 +123,25 @@ def target_grading(d50=None, cu=None, passing=None, truncation=2.0):
 
 
 def generate(width, height, porosity, d50=None, cu=None, passing=None, seed=0, relaxations=10,
-             min_edge=0.1, truncation=2.0):
+             min_edge=0.1, truncation=2.0, cut="contact", max_contacts=4):
     """A skeleton in the box [0, width] x [0, height] [m] at `porosity` (void fraction, in (0, 1)).
 
     Grading: d50 [m] and cu = d60/d10 > 1 (log-normal by mass, truncated at `truncation`
     standard deviations), or passing=(sizes [m], mass fractions passing, 0 to 1). The grain count
     follows from the grading and the solid area. seed: int >= 0; the same seed gives the same
-    skeleton. relaxations: Lloyd steps (rounder, more regular grains). min_edge: cell edges
-    shorter than min_edge * d are cut off before a cell is shrunk to its grain (grain edges end
-    up at least about sqrt(1 - porosity) * min_edge * d). Bad input raises ValueError naming
-    the field.
+    skeleton. relaxations: Lloyd steps (rounder, more regular grains).
+
+    cut: how each power cell becomes its grain. "contact" (default): pairs of neighbours are
+    chosen to touch, longest shared cell edge (over d) first, at most max_contacts (int in
+    [1, 12]) per grain and leaving each grain a free edge; a grain keeps its contact edges and
+    box edges where they are and moves its other edges inward by a common distance that gives
+    its area.
+    Touching grains share a segment of the cell edge (collinear, no gap); the pores are the
+    channels along the moved edges, widest at the junctions. "shrink": the cell is scaled about
+    its centroid (every neighbour pair is left a gap of ~0.1 d at 21 %).
+    min_edge: "contact" puts back a moved edge that would be shorter than min_edge * d and gives
+    up a chosen contact shorter than min_edge * d; "shrink" cuts off cell edges shorter than
+    min_edge * d before scaling. Bad input raises ValueError naming the field.
     """
     width = _checks.positive("width", width)
     height = _checks.positive("height", height)
@@ -136,7 +155,13 @@ def generate(width, height, porosity, d50=None, cu=None, passing=None, seed=0, r
     min_edge = _checks.number("min_edge", min_edge)
     if not 0 <= min_edge < 0.5:
         raise ValueError(f"min_edge: must be in [0, 0.5) (got {min_edge!r})")
+    if not isinstance(cut, str) or cut not in ("contact", "shrink"):
+        raise ValueError(f"cut: must be 'contact' or 'shrink' (got {_checks._show(cut)})")
+    if isinstance(max_contacts, bool) or not isinstance(max_contacts, numbers.Integral):
+        raise ValueError(f"max_contacts: must be an integer (got {_checks._show(max_contacts)})")
+    if not 1 <= max_contacts <= 12:
+        raise ValueError(f"max_contacts: must be in [1, 12] (got {max_contacts})")
     target = target_grading(d50, cu, passing, truncation)
     core = _capnmm.generateSkeleton(target, width, height, porosity, int(seed), int(relaxations),
-                                    min_edge)
-    return Skeleton(core, target, width, height, int(seed))
+                                    min_edge, cut, int(max_contacts))
+    return Skeleton(core, target, width, height, int(seed), cut)

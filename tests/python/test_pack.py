@@ -1,7 +1,9 @@
 """capnmm.pack: skeletons of specimens A and B (0.55 x 0.6 mm, porosity 21 %, d50 = 0.053 mm,
 d60/d10 = 2.7 and 1.3) meet the targets of issue 5 (porosity within 1 percentage point, d50
 within 5 %, d60/d10 within 10 %), have convex grains inside the box with no overlaps, are
-reproducible from the seed, and bad input raises ValueError naming the field."""
+reproducible from the seed, and bad input raises ValueError naming the field. With the default
+cut="contact" neighbours touch along collinear segments with no gap (coordination number >= 2.6
+for A, >= 3 for B); cut="shrink" leaves every pair a gap and no contacts."""
 
 import numpy as np
 import pytest
@@ -10,6 +12,8 @@ import capnmm
 from capnmm import pack
 
 W, H, POROSITY, D50 = 0.55e-3, 0.6e-3, 0.21, 0.053e-3
+# Least mean contacts per grain (seeds 1-20 give 2.72-2.96 for A, 3.06-3.27 for B).
+COORDINATION = {"A": 2.6, "B": 3.0}
 
 
 def assert_valid(s):
@@ -18,9 +22,10 @@ def assert_valid(s):
         assert len(p) == len(v)                         # no collinear or repeated vertex
         assert v[:, 0].min() >= 0 and v[:, 1].min() >= 0
         assert v[:, 0].max() <= s.width and v[:, 1].max() <= s.height
+    # Touching grains share a segment up to round-off: a sliver of intersection at most.
     for i in range(len(polys)):
         for j in range(i + 1, len(polys)):
-            assert capnmm.intersectionArea(polys[i], polys[j]) == 0, (i, j)
+            assert capnmm.intersectionArea(polys[i], polys[j]) <= 1e-13 * polys[i].area, (i, j)
     areas = sum(p.area for p in polys)
     assert s.porosity == pytest.approx(1 - areas / (s.width * s.height), abs=1e-12)
 
@@ -28,7 +33,7 @@ def assert_valid(s):
 @pytest.mark.parametrize("name, cu", [("A", 2.7), ("B", 1.3)])
 def test_specimen_meets_porosity_and_grading_targets(name, cu):
     s = pack.generate(W, H, POROSITY, d50=D50, cu=cu, seed=3)
-    assert abs(s.porosity - POROSITY) <= 0.01
+    assert abs(s.porosity - POROSITY) <= 1e-9      # exact: every grain has its target area
     assert abs(s.d50 / D50 - 1) <= 0.05
     assert abs(s.cu / cu - 1) <= 0.10
     assert s.count == len(s.sizes) == len(s.polygons)
@@ -36,6 +41,66 @@ def test_specimen_meets_porosity_and_grading_targets(name, cu):
     # The reported sizes are those of the polygons, and the reported d50 follows from them.
     assert np.allclose(pack.grain_sizes(s.polygons), s.sizes, rtol=1e-9)
     assert pack.size_at_passing(s.polygons, 0.5) == pytest.approx(s.d50, rel=1e-12)
+
+
+def touching_length(a, b, tol):
+    """Longest segment on which an edge of a and an edge of b lie on one line (within tol) and
+    face each other (opposite directions); 0 if none."""
+    best = 0.0
+    for k in range(len(a)):
+        p, q = a[k], a[(k + 1) % len(a)]
+        u = (q - p) / np.linalg.norm(q - p)
+        for m in range(len(b)):
+            r0, r1 = b[m], b[(m + 1) % len(b)]
+            off = [abs(u[0] * (r - p)[1] - u[1] * (r - p)[0]) for r in (r0, r1)]
+            if max(off) > tol or np.dot(r1 - r0, u) >= 0:
+                continue
+            t0, t1 = np.dot(r1 - p, u), np.dot(r0 - p, u)
+            best = max(best, min(np.linalg.norm(q - p), t1) - max(0.0, t0))
+    return best
+
+
+def near_pairs(s, margin):
+    """Pairs (i, j), i < j, whose bounding boxes come within margin [m]."""
+    lo = np.array([v.min(axis=0) for v in s.polygons]) - margin
+    hi = np.array([v.max(axis=0) for v in s.polygons]) + margin
+    for i in range(s.count):
+        for j in range(i + 1, s.count):
+            if np.all(lo[i] <= hi[j]) and np.all(lo[j] <= hi[i]):
+                yield i, j
+
+
+@pytest.mark.parametrize("name, cu", [("A", 2.7), ("B", 1.3)])
+def test_contact_cut_grains_touch_along_collinear_segments(name, cu):
+    s = pack.generate(W, H, POROSITY, d50=D50, cu=cu, seed=3)
+    assert s.cut == "contact"
+    assert s.coordination >= COORDINATION[name]
+    assert s.coordination == 2 * len(s.contacts) / s.count
+    listed = {(i, j): length for i, j, length in s.contacts}
+    assert len(listed) == len(s.contacts) and all(i < j for i, j in listed)
+    # Every listed contact is a segment of that length on which both grains' edges lie (to
+    # 1e-12 d) facing each other, i.e. with no gap; every such segment longer than 1e-9 d is
+    # listed.
+    for i, j in near_pairs(s, 1e-9 * D50):
+        d = min(s.sizes[i], s.sizes[j])
+        touching = touching_length(s.polygons[i], s.polygons[j], 1e-12 * d)
+        if (i, j) in listed:
+            assert touching == pytest.approx(listed[i, j], abs=1e-9 * d), (i, j)
+            assert listed[i, j] >= 0.1 * d, (i, j)        # min_edge: no tiny contacts
+        else:
+            assert touching < 1e-9 * d, (i, j)
+
+
+def test_shrink_cut_leaves_gaps_and_no_contacts():
+    s = pack.generate(W, H, POROSITY, d50=D50, cu=2.7, seed=3, cut="shrink")
+    assert s.contacts == [] and s.coordination == 0
+    assert abs(s.porosity - POROSITY) <= 1e-9
+    assert_valid(s)
+    polys = [capnmm.ConvexPolygon(v, "grain") for v in s.polygons]
+    gaps = [min(min(polys[j].signedDistance(v) for v in s.polygons[i]),
+                min(polys[i].signedDistance(v) for v in s.polygons[j]))
+            / min(s.sizes[i], s.sizes[j]) for i, j in near_pairs(s, 0.05 * D50)]
+    assert len(gaps) > s.count and min(gaps) > 0.01
 
 
 def test_tabulated_passing_curve_is_met():
@@ -69,6 +134,7 @@ def test_same_seed_same_skeleton_other_seed_another():
     c = pack.generate(W, H, POROSITY, d50=D50, cu=2.7, seed=12)
     assert a.count == b.count
     assert all(np.array_equal(p, q) for p, q in zip(a.polygons, b.polygons))
+    assert a.contacts == b.contacts
     assert not np.array_equal(a.polygons[0], c.polygons[0])
 
 
@@ -86,6 +152,9 @@ def test_same_seed_same_skeleton_other_seed_another():
     (dict(seed=1.5), "seed"),
     (dict(min_edge=0.6), "min_edge"),
     (dict(relaxations=-2), "relaxations"),
+    (dict(cut="round"), "cut"),
+    (dict(max_contacts=0), "max_contacts"),
+    (dict(max_contacts=2.5), "max_contacts"),
     (dict(width=0.1e-3), "width, height"),
 ])
 def test_bad_input_names_the_field(kwargs, field):

@@ -1,6 +1,6 @@
 """scripts/skeleton_gsd.py --quick: the skeletons of specimens A and B pass the script's own
 check (porosity, d50, d60/d10 targets) and its outputs are written; results.json agrees with the
-targets it claims to meet."""
+targets it claims to meet, and its contact statistics agree with its contact list."""
 
 import json
 import os
@@ -25,5 +25,11 @@ def test_quick_run_meets_targets_and_writes_outputs(tmp_path):
         assert abs(r["cu"] / cu - 1) <= 0.10
         assert r["cu"] == r["d60"] / r["d10"]
         assert r["grains"] > 50
+        contacts = r["contactList"]
+        assert r["contacts"] == len(contacts) > r["grains"]
+        assert r["coordination"] == 2 * len(contacts) / r["grains"]
+        assert all(0 <= i < j < r["grains"] and length > 0 for i, j, length in contacts)
+        assert 0 <= r["grainsWithoutContacts"] < 0.1 * r["grains"]
+        assert 0.1 <= r["minContactLengthOverD"] <= r["meanContactLengthOverD"] < 1.5
     for name in ("packing.png", "gsd.png"):
         assert (tmp_path / name).stat().st_size > 1000, name

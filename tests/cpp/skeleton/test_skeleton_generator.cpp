@@ -2,8 +2,12 @@
 // test_skeleton_generator.cpp: skeletons of specimens A and B (0.55 x 0.6 mm, porosity 21 %,
 // d50 = 0.053 mm, d60/d10 = 2.7 and 1.3) meet their targets (porosity within 1 percentage
 // point, d50 within 5 %, d60/d10 within 10 %), are convex, inside the box, free of overlaps,
-// and are reproducible from the seed.
+// and are reproducible from the seed. The default contact cut leaves neighbours touching along
+// collinear segments (coordination number >= 2.6 for A, >= 3 for B); the shrink cut leaves
+// every pair a gap.
 #include <gtest/gtest.h>
+
+#include <limits>
 
 #include "core/errors.hpp"
 #include "geometry/convex_polygon.hpp"
@@ -32,28 +36,101 @@ void expectValidSkeleton(const Skeleton& s, const SkeletonOptions& o) {
       EXPECT_LE(v.y(), o.height);
     }
   }
+  // Touching grains share a segment up to round-off: their intersection is a sliver at most.
   for (std::size_t i = 0; i < polygons.size(); ++i)
     for (std::size_t j = i + 1; j < polygons.size(); ++j)
-      EXPECT_EQ(intersectionArea(polygons[i], polygons[j]), 0) << i << " " << j;
+      EXPECT_LE(intersectionArea(polygons[i], polygons[j]), 1e-13 * polygons[i].area())
+          << i << " " << j;
+}
+
+// Length of the segment along which edges of a and b lie on one line (within tol) facing each
+// other, zero if there is none.
+Real touchingLength(const std::vector<Vec2>& a, const std::vector<Vec2>& b, Real tol) {
+  Real best = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const Vec2 p = a[k], u = (a[(k + 1) % a.size()] - p).normalized();
+    const Real length = (a[(k + 1) % a.size()] - p).norm();
+    for (std::size_t m = 0; m < b.size(); ++m) {
+      const Vec2 &q0 = b[m], &q1 = b[(m + 1) % b.size()];
+      if (std::abs(cross(u, q0 - p)) > tol || std::abs(cross(u, q1 - p)) > tol) continue;
+      if ((q1 - q0).dot(u) >= 0) continue;  // same direction: not facing
+      const Real t0 = (q1 - p).dot(u), t1 = (q0 - p).dot(u);
+      best = std::max(best, std::min(length, t1) - std::max(Real(0), t0));
+    }
+  }
+  return best;
+}
+
+// Smallest distance between two convex polygons that do not overlap.
+Real gapBetween(const ConvexPolygon& a, const ConvexPolygon& b) {
+  Real gap = std::numeric_limits<Real>::infinity();
+  for (const Vec2& v : a.vertices()) gap = std::min(gap, b.signedDistance(v));
+  for (const Vec2& v : b.vertices()) gap = std::min(gap, a.signedDistance(v));
+  return gap;
 }
 
 struct Specimen {
   const char* name;
   Real cu;
+  Real coordination;  ///< least mean contacts per grain (seeds 1-20: 2.72-2.96 A, 3.06-3.27 B)
 };
 
 TEST(SkeletonGenerator, SpecimensMeetPorosityAndGradingTargets) {
-  for (const Specimen spec : {Specimen{"A", 2.7}, Specimen{"B", 1.3}}) {
+  for (const Specimen spec : {Specimen{"A", 2.7, 2.6}, Specimen{"B", 1.3, 3.0}}) {
     const auto grading = GrainSizeDistribution::logNormal(53e-6, spec.cu);
     const SkeletonOptions o = specimenBox(1);
     const Skeleton s = generateSkeleton(grading, o);
     SCOPED_TRACE(spec.name);
-    EXPECT_NEAR(s.porosity, 0.21, 0.01);
+    EXPECT_NEAR(s.porosity, 0.21, 1e-9);  // exact: every grain has its target area
     EXPECT_NEAR(s.d50 / 53e-6, 1, 0.05);
     EXPECT_NEAR(s.d60 / s.d10 / spec.cu, 1, 0.10);
     EXPECT_LT(s.cellAreaError, 1e-6);
     expectValidSkeleton(s, o);
   }
+}
+
+TEST(SkeletonGenerator, ContactCutGrainsTouchAlongCollinearSegments) {
+  for (const Specimen spec : {Specimen{"A", 2.7, 2.6}, Specimen{"B", 1.3, 3.0}}) {
+    const auto grading = GrainSizeDistribution::logNormal(53e-6, spec.cu);
+    const Skeleton s = generateSkeleton(grading, specimenBox(2));
+    SCOPED_TRACE(spec.name);
+    const Real coordination = 2.0 * s.contacts.size() / s.grains.size();
+    EXPECT_GE(coordination, spec.coordination);
+    // Every listed contact is a segment of that length on which both grains' edges lie, facing
+    // each other (zero gap); every such segment longer than 1e-9 d is listed.
+    std::vector<std::vector<Real>> listed(s.grains.size(), std::vector<Real>(s.grains.size(), 0));
+    for (const GrainContact& c : s.contacts) {
+      ASSERT_LT(c.first, c.second);
+      listed[c.first][c.second] = c.length;
+    }
+    for (std::size_t i = 0; i < s.grains.size(); ++i)
+      for (std::size_t j = i + 1; j < s.grains.size(); ++j) {
+        const Real d = std::min(s.sizes[i], s.sizes[j]);
+        const Real touching = touchingLength(s.grains[i], s.grains[j], 1e-12 * d);
+        if (listed[i][j] > 0)
+          EXPECT_NEAR(touching, listed[i][j], 1e-9 * d) << i << " " << j;
+        else
+          EXPECT_LT(touching, 1e-9 * d) << i << " " << j;
+      }
+  }
+}
+
+TEST(SkeletonGenerator, ShrinkCutLeavesGapsAndNoContacts) {
+  const auto grading = GrainSizeDistribution::logNormal(53e-6, 2.7);
+  SkeletonOptions o = specimenBox(2);
+  o.cut = GrainCut::Shrink;
+  const Skeleton s = generateSkeleton(grading, o);
+  EXPECT_NEAR(s.porosity, 0.21, 1e-9);
+  EXPECT_TRUE(s.contacts.empty());
+  expectValidSkeleton(s, o);
+  std::vector<ConvexPolygon> polygons;
+  for (const auto& g : s.grains) polygons.emplace_back(g, "grain");
+  Real smallest = std::numeric_limits<Real>::infinity();
+  for (std::size_t i = 0; i < polygons.size(); ++i)
+    for (std::size_t j = i + 1; j < polygons.size(); ++j)
+      smallest = std::min(smallest,
+                          gapBetween(polygons[i], polygons[j]) / std::min(s.sizes[i], s.sizes[j]));
+  EXPECT_GT(smallest, 0.01);
 }
 
 TEST(SkeletonGenerator, TabulatedGradingIsMet) {
@@ -74,6 +151,9 @@ TEST(SkeletonGenerator, SameSeedSameSkeletonOtherSeedAnother) {
   const Skeleton a = generateSkeleton(grading, o), b = generateSkeleton(grading, o);
   ASSERT_EQ(a.grains.size(), b.grains.size());
   for (std::size_t i = 0; i < a.grains.size(); ++i) EXPECT_EQ(a.grains[i], b.grains[i]);
+  ASSERT_EQ(a.contacts.size(), b.contacts.size());
+  for (std::size_t k = 0; k < a.contacts.size(); ++k)
+    EXPECT_EQ(a.contacts[k].length, b.contacts[k].length);
   o.seed = 10;
   const Skeleton c = generateSkeleton(grading, o);
   EXPECT_NE(a.grains.front(), c.grains.front());
@@ -96,6 +176,8 @@ TEST(SkeletonGenerator, BadOptionsNameTheField) {
   EXPECT_EQ(message(o).rfind("width:", 0), 0u) << message(o);
   o = specimenBox(0), o.minEdge = 0.7;
   EXPECT_EQ(message(o).rfind("minEdge:", 0), 0u) << message(o);
+  o = specimenBox(0), o.maxContacts = 0;
+  EXPECT_EQ(message(o).rfind("maxContacts:", 0), 0u) << message(o);
   o = specimenBox(0), o.width = o.height = 0.1e-3;  // smaller than the largest grain allows
   EXPECT_EQ(message(o).rfind("width, height:", 0), 0u) << message(o);
 }
