@@ -24,12 +24,14 @@ capillary solver finds, by volume control, the common meniscus radius whose wate
 the specimen's pore space (the domain is the specimen rectangle), warm-started from the last
 point: suction Sm = Ts / r, the number of menisci N and chi = wetted length / grain perimeter.
 
-This is the skeleton as generated: its grains do not touch (gaps ~0.1 d), so bridges need a
-radius of half a gap to form. The compaction that makes the contacts, the compression study and
-the comparison with the seed (doc/study.md) follow in the same script later (issue 5).
+The skeleton's grains touch along shared faces (coordination ~2.9 for A, ~3.3 for B;
+doc/skeleton.md); faces closer than 1e-6 d50 count as contact, with no water between them, so
+chi can only approach the grains' pore-facing share of their perimeter, 1 - contact_fraction -
+wall_face_fraction. The compression study and the comparison with the seed
+(doc/study.md) follow in the same script later (issue 5).
 
-Outputs in DIR: results.json ({A, B}: grains, porosity, d50, cu, swcc {saturation, suction,
-n_menisci, chi}), swcc.png (Sr against log Sm), menisci_chi.png (N and chi against Sr),
+Outputs in DIR: results.json ({A, B}: grains, porosity, d50, cu, coordination, contact_fraction
+(grain-grain contact length / grain perimeter), wall_face_fraction (grain faces on the walls), swcc {saturation, suction, n_menisci, chi}), swcc.png (Sr against log Sm), menisci_chi.png (N and chi against Sr),
 water_<specimen>_<Sr>.png.
 """
 
@@ -49,6 +51,7 @@ SPECIMENS = {"A": 2.7, "B": 1.3}               # d60/d10
 GRAIN_ANGLE, WALL_ANGLE = math.radians(4), math.radians(60)
 BOX = (0.9e-3, 0.8e-3)                           # outer size of the sample box [m]
 PICTURES = (0.035, 0.35, 0.65, 0.95)
+CONTACT_TOLERANCE = 1e-6 * D50                   # faces this close touch: no water between [m]
 
 
 def parse_args(argv=None):
@@ -81,6 +84,18 @@ def specimen_bodies(capnmm, skeleton, width, height):
     return grains, walls
 
 
+def wall_face_length(polygons, width):
+    """Length of the grains' edges that lie on the sample box's walls (sides, bottom) [m]."""
+    eps = 1e-9 * width
+    total = 0.0
+    for v in polygons:
+        w = np.roll(v, -1, axis=0)
+        for coord, value in ((0, 0.0), (0, width), (1, 0.0)):
+            on = (np.abs(v[:, coord] - value) < eps) & (np.abs(w[:, coord] - value) < eps)
+            total += np.hypot(*(w - v)[on].T).sum()
+    return total
+
+
 def draw_water(result, grains, walls, path, title):
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(5.2, 5.2))
@@ -110,7 +125,8 @@ def swcc(capnmm, name, grains, walls, width, height, targets, out, log):
     guess, start = None, time.monotonic()
     for k, sr in enumerate(targets):
         res = capnmm.solve_capillary(grains + walls, water_area=sr * pore, surface_tension=TS,
-                                     domain=domain, pore_area=pore, guess_radius=guess)
+                                     domain=domain, pore_area=pore, guess_radius=guess,
+                                     contact_tolerance=CONTACT_TOLERANCE)
         guess = res.radius
         for key, value in (("saturation", res.saturation), ("suction", res.suction),
                            ("radius", res.radius), ("n_menisci", res.nMenisci),
@@ -147,8 +163,13 @@ def main(argv=None):
         log(f"specimens: {name}: {skeleton.count} grains, porosity {skeleton.porosity:.4f}, "
             f"d50 {skeleton.d50 * 1e3:.4f} mm, d60/d10 {skeleton.cu:.3f}")
         grains, walls = specimen_bodies(capnmm, skeleton, width, height)
+        perimeter = sum(g.perimeter for g in grains)
+        touching = 2 * sum(length for _, _, length in skeleton.contacts) / perimeter
+        on_walls = wall_face_length(skeleton.polygons, width) / perimeter
         results[name] = dict(grains=skeleton.count, porosity=skeleton.porosity, d50=skeleton.d50,
                              cu=skeleton.cu, width=width, height=height, seed=args.seed,
+                             coordination=skeleton.coordination, contact_fraction=touching,
+                             wall_face_fraction=on_walls,
                              swcc=swcc(capnmm, name, grains, walls, width, height, targets, out,
                                        log))
 
