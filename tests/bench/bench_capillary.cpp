@@ -19,6 +19,7 @@
 
 #include "capillary/capillary_solver.hpp"
 #include "random_packing.hpp"
+#include "timing_stats.hpp"
 
 namespace {
 
@@ -29,10 +30,10 @@ double ms(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-void report(const char* name, std::vector<double> t, const std::string& extra) {
-  std::sort(t.begin(), t.end());
-  std::printf("  %-7s median %9.2f ms   min %9.2f   max %9.2f   %s\n", name, t[t.size() / 2],
-              t.front(), t.back(), extra.c_str());
+void report(const char* name, const std::vector<double>& t, const std::string& extra) {
+  const bench::TimingStats s = bench::timingStats(t);
+  std::printf("  %-7s median %9.2f ms   min %9.2f   max %9.2f   %s\n", name, s.median, s.min, s.max,
+              extra.c_str());
 }
 
 // Every grain translated and rotated by about 1e-4 of its size (walls stay).

@@ -41,6 +41,7 @@
 #include "scene/InteractionLoop.hpp"
 #include "scene/NmmIntegrator.hpp"
 #include "scene/scene.hpp"
+#include "timing_stats.hpp"
 
 namespace {
 
@@ -173,17 +174,12 @@ class CpuTimed : public Engine {
   std::shared_ptr<Engine> inner_;
 };
 
-double median(std::vector<double> t) {
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
+double median(const std::vector<double>& t) { return bench::timingStats(t).median; }
 
 void line(const char* name, const std::vector<double>& t, double reference) {
-  std::vector<double> s = t;
-  std::sort(s.begin(), s.end());
-  std::printf("    %-22s median %9.4f ms   min %9.4f   max %9.4f", name, s[s.size() / 2], s.front(),
-              s.back());
-  if (reference > 0) std::printf("   (%5.1f %% of the step)", 100 * s[s.size() / 2] / reference);
+  const bench::TimingStats s = bench::timingStats(t);
+  std::printf("    %-22s median %9.4f ms   min %9.4f   max %9.4f", name, s.median, s.min, s.max);
+  if (reference > 0) std::printf("   (%5.1f %% of the step)", 100 * s.median / reference);
   std::printf("\n");
 }
 

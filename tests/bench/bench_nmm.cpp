@@ -27,6 +27,7 @@
 #include "scene/InteractionLoop.hpp"
 #include "scene/NmmIntegrator.hpp"
 #include "scene/scene.hpp"
+#include "timing_stats.hpp"
 
 namespace {
 
@@ -139,17 +140,11 @@ std::pair<Real, Real> largestMotion(const Scene& scene) {
   return {du, v};
 }
 
-// Median of t (sorted in place).
-double median(std::vector<double>& t) {
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
-
 // One line: median, min and max of per-step times t [ms].
-void report(const char* name, std::vector<double> t, double total) {
-  const double m = median(t);
-  std::printf("  %-16s median %8.4f ms/step   min %8.4f   max %8.4f   (%4.1f %%)\n", name, m,
-              t.front(), t.back(), 100 * m / total);
+void report(const char* name, const std::vector<double>& t, double total) {
+  const bench::TimingStats s = bench::timingStats(t);
+  std::printf("  %-16s median %8.4f ms/step   min %8.4f   max %8.4f   (%4.1f %%)\n", name, s.median,
+              s.min, s.max, 100 * s.median / total);
 }
 
 // Writes u and v of every deformable body, one value a line.
@@ -264,8 +259,7 @@ int main(int argc, char** argv) {
       "%.2f, %.2f), %zu candidate pairs\n",
       reached, closed, reached / n, closed / n, scene.interactions.potentialPairs.size());
   std::printf("  %d repeats x %d steps:\n", repeat, steps);
-  std::vector<double> sorted = total;
-  const double m = median(sorted);
+  const double m = bench::timingStats(total).median;
   report("step", total, m);
   for (std::size_t e = 0; e < engines; ++e)
     report(scene.engines[e]->className().c_str(), perEngine[e], m);
