@@ -320,6 +320,7 @@ void bindEngines(py::module_& m) {
   py::class_<CapillaryEngine, Engine, std::shared_ptr<CapillaryEngine>>(
       m, "CapillaryEngine", "capillary water on the current bodies and its loads (C++ core)")
       .def(py::init<>())
+      .def_readwrite("relativeContactTolerance", &CapillaryEngine::relativeContactTolerance)
       .def_readwrite("options", &CapillaryEngine::options)
       .def_readwrite("radius", &CapillaryEngine::radius)
       .def_readwrite("suction", &CapillaryEngine::suction)

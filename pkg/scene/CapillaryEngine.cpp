@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "scene/CapillaryEngine.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -22,6 +23,9 @@ void CapillaryEngine::validate() const {
     throw inputError("radius, suction, water_area: exactly one must be > 0 (got radius ", radius,
                      " m, suction ", suction, " Pa, water_area ", waterArea, " m^2)");
   if (updatePeriod < 1) throw inputError("update_period: must be >= 1 (got ", updatePeriod, ")");
+  if (!(relativeContactTolerance >= 0 && relativeContactTolerance < 1e-2))
+    throw inputError("relative_contact_tolerance: must be in [0, 0.01) (got ",
+                     relativeContactTolerance, ")");
 }
 
 std::vector<BoundaryLoad> CapillaryEngine::loadsOf(const CapillaryResult& r, const Scene& scene,
@@ -56,7 +60,14 @@ void CapillaryEngine::update(const Scene& scene) {
   for (const auto& b : scene.bodies())
     bodies.push_back({ConvexPolygon(b->current(), "O.bodies[" + std::to_string(b->id) + "]"),
                       b->contactAngle, b->wall});
-  const CapillarySolver solver(std::move(bodies), options);
+  CapillaryOptions o = options;
+  if (o.contactTolerance == 0 && relativeContactTolerance > 0) {
+    std::vector<Real> sizes;
+    for (const auto& b : scene.bodies()) sizes.push_back((b->bound().hi - b->bound().lo).norm());
+    std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+    o.contactTolerance = relativeContactTolerance * sizes[sizes.size() / 2];
+  }
+  const CapillarySolver solver(std::move(bodies), o);
   if (radius > 0)
     result_ = solver.solveRadius(radius);
   else if (suction > 0)

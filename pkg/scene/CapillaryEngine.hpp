@@ -33,6 +33,10 @@ class CapillaryEngine : public Engine {
   /// With radius or suction control: from the first solve on, hold its water area.
   bool conserveWater = false;
   long updatePeriod = 1;  ///< steps between water updates, >= 1 [-]
+  /// While options.contactTolerance is 0: faces closer than this times the median body size
+  /// touch, with no water film between them (contacts open and close by round-off-sized gaps in
+  /// a coupled run); 0 turns it off [-].
+  Real relativeContactTolerance = 1e-6;
 
   /// The last solve, if any.
   const std::optional<CapillaryResult>& result() const { return result_; }

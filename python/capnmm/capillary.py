@@ -91,13 +91,13 @@ class CapillaryEngine:
 
     def __init__(self, surfaceTension=0.07275, radius=None, suction=None, waterArea=None,
                  poreArea=None, domain=None, guessRadius=None, label=None, dead=False,
-                 updatePeriod=1, conserveWater=False, contactTolerance=0.0):
+                 updatePeriod=1, conserveWater=False, contactTolerance=None):
         self._core = _capnmm.CapillaryEngine()
         self._control, self._target = _checks.one_control(
             [("radius", radius), ("suction", suction), ("waterArea", waterArea)],
             "CapillaryEngine")
         self._surfaceTension, self._poreArea, self._domain = 0.07275, None, None
-        self._contactTolerance = 0.0
+        self._contactTolerance = None
         self.surfaceTension = surfaceTension
         self.poreArea = poreArea
         self.domain = domain
@@ -148,18 +148,24 @@ class CapillaryEngine:
 
     def _push_options(self):
         options = _capnmm.CapillaryOptions(self._surfaceTension, self._poreArea, self._domain)
-        options.contactTolerance = self._contactTolerance
+        options.contactTolerance = self._contactTolerance or 0.0
         self._core.options = options
 
     @property
     def contactTolerance(self):
-        """Bodies closer than this [m] touch: no film of water between their faces (default 0;
-        in coupled runs a hair above the penalty overlaps, e.g. 1e-6 of the grain size)."""
+        """Bodies closer than this [m] touch: no film of water between their faces. None (the
+        default): 1e-6 of the median body size, found at each update; 0: only overlapping
+        bodies touch (the stand-alone solver's default)."""
         return self._contactTolerance
 
     @contactTolerance.setter
     def contactTolerance(self, value):
-        self._contactTolerance = _non_negative("contactTolerance", value)
+        if value is None:
+            self._contactTolerance = None
+            self._core.relativeContactTolerance = 1e-6
+        else:
+            self._contactTolerance = _non_negative("contactTolerance", value)
+            self._core.relativeContactTolerance = 0.0
         self._push_options()
 
     @property

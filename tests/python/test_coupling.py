@@ -46,7 +46,10 @@ def test_fixed_grains_in_the_full_loop_give_the_standalone_solution():
     cap = CapillaryEngine(suction=TS / (0.2 * R))
     O.engines = loop(cap)
     O.run(3)
-    alone = solve_capillary([gon(*c) for c in centres], suction=TS / (0.2 * R))
+    # The engine's default contact tolerance: 1e-6 of the median body size (bounding-box
+    # diagonal 2 sqrt(2) R for these 36-gons).
+    alone = solve_capillary([gon(*c) for c in centres], suction=TS / (0.2 * R),
+                            contact_tolerance=1e-6 * 2 * math.sqrt(2) * R)
     assert cap.updates == 3
     assert cap.waterArea == pytest.approx(alone.waterArea, rel=1e-12)
     assert cap.nMenisci == alone.nMenisci == 8
@@ -282,3 +285,26 @@ def test_updating_the_water_every_k_steps_converges_as_k_goes_to_1():
     assert (n1, n5, n20) == (400, 80, 20)
     assert e5 < e20 and e20 < 0.2 * abs(g1)
     assert e20 / e5 > 2                            # error ~ k: 4x the period, >2x the error
+
+
+def test_engine_treats_faces_a_hair_apart_as_touching_by_default():
+    # Two fixed 36-gons face to face 1e-10 R apart (a pressed contact that has just rocked open):
+    # by default the engine lets them touch (tolerance 1e-6 of the body size), so the flat holds
+    # no water and the pull is the pressed-contact closed form; with contactTolerance=0 the
+    # hairline gap is a water film and the pull is larger by exactly Sm L.
+    from reference_geometry import polygon_flat_pair_bridge
+    mat = GrainMat(young=2e11, poisson=0.3, density=3000, frictionAngle=math.radians(25))
+    a, gap, r = R * math.cos(math.pi / 36), 1e-10 * R, 0.1 * R
+    pulls = {}
+    for tolerance in (None, 0.0):
+        O.reset()
+        O.bodies.append([Grain(regularPolygon((x, 0), R, 36, rotation=math.pi / 36).vertices,
+                               material=mat, spacing=0.5 * R, fixed=True)
+                         for x in (-a - gap / 2, a + gap / 2)])
+        cap = CapillaryEngine(radius=r, contactTolerance=tolerance)
+        O.engines = loop(cap)
+        O.run(1)
+        pulls[tolerance] = cap.force[0, 0]
+    bridge = polygon_flat_pair_bridge(R, 36, r, Ts=TS)
+    assert pulls[None] == pytest.approx(bridge["force_contact"], rel=1e-4)
+    assert pulls[0.0] == pytest.approx(bridge["force_film"], rel=1e-4)
