@@ -15,6 +15,15 @@ Real signedArea(const std::vector<Vec2>& ring) {
   return 0.5 * a;
 }
 
+Vec2 ringCentroid(const std::vector<Vec2>& ring) {
+  Vec2 c(0, 0);
+  for (std::size_t k = 0, n = ring.size(); k < n; ++k) {
+    const Vec2 &a = ring[k], &b = ring[(k + 1) % n];
+    c += (a + b) * cross(a, b);
+  }
+  return c / (6 * signedArea(ring));
+}
+
 bool insideRing(const std::vector<Vec2>& ring, const Vec2& p) {
   bool in = false;
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {

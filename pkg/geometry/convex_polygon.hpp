@@ -61,6 +61,9 @@ Real intersectionArea(const ConvexPolygon& a, const ConvexPolygon& b);
 /// Signed area of a closed polyline (positive when anticlockwise) [m^2].
 Real signedArea(const std::vector<Vec2>& ring);
 
+/// Area centroid of a closed polyline of non-zero area (either orientation) [m].
+Vec2 ringCentroid(const std::vector<Vec2>& ring);
+
 /// True if p lies inside the closed polyline (crossing-number rule).
 bool insideRing(const std::vector<Vec2>& ring, const Vec2& p);
 

@@ -19,19 +19,6 @@ namespace {
 // forming between bodies that touch exactly [-].
 constexpr Real kTouchTolerance = 1e-12;
 
-// Area centroid of a closed ring (either orientation).
-Vec2 ringCentroid(const std::vector<Vec2>& v) {
-  Vec2 sum(0, 0);
-  Real twiceArea = 0;
-  const Vec2 o = v[0];  // relative to a vertex: no cancellation far from the origin
-  for (std::size_t i = 1; i + 1 < v.size(); ++i) {
-    const Real c = cross(v[i] - o, v[i + 1] - o);
-    twiceArea += c;
-    sum += c * (v[i] + v[i + 1] - 2 * o);
-  }
-  return o + sum / (3 * twiceArea);
-}
-
 // The load point where the ray from c along d (c inside the ring) leaves it: the edge with the
 // nearest crossing ahead, and the crossing's parameter along it.
 BoundaryLoad rayExit(const Body& body, const Vec2& c, const Vec2& d, const Vec2& force) {

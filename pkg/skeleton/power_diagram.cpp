@@ -103,13 +103,4 @@ Real cellArea(const PowerCell& cell) {
   return cell.vertices.empty() ? 0 : signedArea(cell.vertices);
 }
 
-Vec2 ringCentroid(const std::vector<Vec2>& ring) {
-  Vec2 c(0, 0);
-  for (std::size_t k = 0, n = ring.size(); k < n; ++k) {
-    const Vec2 &a = ring[k], &b = ring[(k + 1) % n];
-    c += (a + b) * cross(a, b);
-  }
-  return c / (6 * signedArea(ring));
-}
-
 }  // namespace capnmm

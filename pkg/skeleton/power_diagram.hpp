@@ -35,7 +35,4 @@ void clipByHalfPlane(PowerCell& cell, const Vec2& n, Real c, int label, PowerCel
 /// Area of a cell [m^2] (zero for an empty cell).
 Real cellArea(const PowerCell& cell);
 
-/// Centroid [m] of an anticlockwise ring of at least 3 points with non-zero area.
-Vec2 ringCentroid(const std::vector<Vec2>& ring);
-
 }  // namespace capnmm
