@@ -16,6 +16,7 @@ REPO = pathlib.Path(__file__).resolve().parents[2]
 SCRIPT = REPO / "scripts" / "case1_contact_disk.py"
 sys.path.insert(0, str(REPO / "scripts"))
 import case1_reference as ref  # noqa: E402
+from conftest import run_script  # noqa: E402
 
 REQUIRED = ("radius", "suction", "water_area", "water_area_exact", "saturation", "n_menisci",
             "chi")
@@ -37,10 +38,8 @@ def _env():
 def run(tmp_path_factory):
     out = tmp_path_factory.mktemp("case1")
     t0 = time.perf_counter()
-    proc = subprocess.run([sys.executable, str(SCRIPT), "--quick", "--out", str(out)],
-                          env=_env(), capture_output=True, text=True, timeout=300)
+    proc = run_script("case1_contact_disk.py", "--quick", "--out", out, timeout=300)
     wall = time.perf_counter() - t0
-    assert proc.returncode == 0, f"script failed ({proc.returncode}):\n{proc.stdout}\n{proc.stderr}"
     with open(out / "results.json") as f:
         data = json.load(f)
     return dict(out=out, data=data, wall=wall, stdout=proc.stdout)

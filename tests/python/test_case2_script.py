@@ -4,18 +4,13 @@
 # (not the script's own reference values), plus the touching-disk formula and the seed's.
 import json
 import math
-import os
-import pathlib
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 import reference_geometry as rg
+from conftest import run_script
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-SCRIPT = REPO / "scripts" / "case2_direct_shear.py"
 R, TS, N_CROSSING, PHI = 1e-5, 0.07275, 4, math.radians(25)
 ARRAYS = ("suction", "saturation", "tau_cap", "tau_reference")
 FIGURES = ("tau_vs_suction.png", "shear_curves.png", "failure_dry.png")
@@ -24,10 +19,7 @@ FIGURES = ("tau_vs_suction.png", "shear_curves.png", "failure_dry.png")
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
     out = tmp_path_factory.mktemp("case2")
-    env = dict(os.environ, MPLBACKEND="Agg", PYTHONDONTWRITEBYTECODE="1")
-    proc = subprocess.run([sys.executable, str(SCRIPT), "--quick", "--out", str(out)], env=env,
-                          capture_output=True, text=True, timeout=600)
-    assert proc.returncode == 0, f"script failed ({proc.returncode}):\n{proc.stdout}\n{proc.stderr}"
+    proc = run_script("case2_direct_shear.py", "--quick", "--out", out)
     with open(out / "results.json") as f:
         return dict(out=out, data=json.load(f), stdout=proc.stdout)
 

@@ -12,15 +12,12 @@ Description:
 
 import importlib.util
 import math
-import os
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 import capnmm
-from conftest import REPO
+from conftest import REPO, run_script
 
 _C = capnmm._capnmm
 FIGURES = ["nmm_cover.png", "nmm_contacts.png", "nmm_time_step.png"]
@@ -29,11 +26,7 @@ QUARTZ = dict(youngModulus=70e9, poissonRatio=0.25, density=2650.0)
 
 def test_figure_script_writes_every_figure_and_passes_its_checks(tmp_path):
     out = tmp_path / "figures"
-    env = dict(os.environ, MPLBACKEND="Agg")
-    proc = subprocess.run([sys.executable, str(REPO / "scripts" / "nmm_figures.py"),
-                           "--out", str(out)], capture_output=True, text=True, env=env,
-                          timeout=600)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
+    proc = run_script("nmm_figures.py", "--out", out)
     lines = proc.stdout.splitlines()
     assert "all checks passed" in lines
     checks = [line for line in lines if line.startswith("check: ")]

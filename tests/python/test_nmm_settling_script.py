@@ -2,19 +2,12 @@
 carrying the weight (its own check, repeated here from results.json) and writes its outputs."""
 
 import json
-import os
-import pathlib
-import subprocess
-import sys
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
+from conftest import run_script
 
 
 def test_quick_settling_run_reaches_rest_and_writes_outputs(tmp_path):
-    run = subprocess.run([sys.executable, str(REPO / "scripts" / "nmm_settling.py"), "--quick",
-                          "--out", str(tmp_path)], capture_output=True, text=True, timeout=600,
-                         env=dict(os.environ, MPLBACKEND="Agg"))
-    assert run.returncode == 0, run.stdout + run.stderr
+    run = run_script("nmm_settling.py", "--quick", "--out", tmp_path)
     assert "check ok" in run.stdout
     results = json.loads((tmp_path / "results.json").read_text())
     assert results["unbalanced"] < 1e-3

@@ -5,19 +5,13 @@
 # below the fusion of the pore's menisci, and their divergence above it.
 import json
 import math
-import os
-import pathlib
-import subprocess
-import sys
 import time
 
 import numpy as np
 import pytest
 
+from conftest import run_script
 from reference_geometry import disk_pair, polygon_pair_wedge, regular_polygon_area
-
-REPO = pathlib.Path(__file__).resolve().parents[2]
-SCRIPT = REPO / "scripts" / "pendular_vs_ct.py"
 R = 1e-5
 TS = 0.07275
 R_EQ = math.sqrt(regular_polygon_area(R, 36) / math.pi)
@@ -27,12 +21,9 @@ PORE = math.sqrt(2.0) - math.cos(math.radians(5.0))  # inscribed radius of the 2
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
     out = tmp_path_factory.mktemp("pendular_vs_ct")
-    env = dict(os.environ, MPLBACKEND="Agg", PYTHONDONTWRITEBYTECODE="1")
     t0 = time.perf_counter()
-    proc = subprocess.run([sys.executable, str(SCRIPT), "--quick", "--out", str(out)], env=env,
-                          capture_output=True, text=True, timeout=300)
+    run_script("pendular_vs_ct.py", "--quick", "--out", out, timeout=300)
     wall = time.perf_counter() - t0
-    assert proc.returncode == 0, f"script failed ({proc.returncode}):\n{proc.stdout}\n{proc.stderr}"
     with open(out / "results.json") as f:
         data = json.load(f)
     q = np.array(data["r_over_R"])

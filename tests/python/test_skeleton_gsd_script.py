@@ -3,19 +3,12 @@ check (porosity, d50, d60/d10 targets) and its outputs are written; results.json
 targets it claims to meet, and its contact statistics agree with its contact list."""
 
 import json
-import os
-import pathlib
-import subprocess
-import sys
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
+from conftest import run_script
 
 
 def test_quick_run_meets_targets_and_writes_outputs(tmp_path):
-    run = subprocess.run([sys.executable, str(REPO / "scripts" / "skeleton_gsd.py"), "--quick",
-                          "--out", str(tmp_path)], capture_output=True, text=True, timeout=300,
-                         env=dict(os.environ, MPLBACKEND="Agg"))
-    assert run.returncode == 0, run.stdout + run.stderr
+    run = run_script("skeleton_gsd.py", "--quick", "--out", tmp_path, timeout=300)
     assert "check ok" in run.stdout
     results = json.loads((tmp_path / "results.json").read_text())
     for name, cu in (("A", 2.7), ("B", 1.3)):

@@ -3,26 +3,19 @@
 # retention curves: more water at lower suction, chi rising towards the pore-facing share of the
 # perimeter, the menisci giving way to filled pores near saturation.
 import json
-import os
-import pathlib
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-SCRIPT = REPO / "scripts" / "specimens.py"
+from conftest import run_script
+
 TARGETS = (0.035, 0.35, 0.65, 0.95)   # the --quick saturations
 
 
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
     out = tmp_path_factory.mktemp("specimens")
-    env = dict(os.environ, MPLBACKEND="Agg", PYTHONDONTWRITEBYTECODE="1")
-    proc = subprocess.run([sys.executable, str(SCRIPT), "--quick", "--out", str(out)], env=env,
-                          capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 0, f"script failed ({proc.returncode}):\n{proc.stdout}\n{proc.stderr}"
+    proc = run_script("specimens.py", "--quick", "--out", out, timeout=300)
     with open(out / "results.json") as f:
         return dict(out=out, data=json.load(f), stdout=proc.stdout)
 

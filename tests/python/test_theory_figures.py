@@ -1,16 +1,13 @@
 """doc/theory.md's figures build, and the centre-trajectory bindings they use are right."""
 
 import math
-import os
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 import capnmm
 from capnmm import Polygon, solve_capillary
-from conftest import REPO
+from conftest import run_script
 
 _C = capnmm._capnmm
 FIGURES = ["theory_ct.png", "theory_crossings.png", "theory_cluster.png", "theory_forces.png",
@@ -19,11 +16,7 @@ FIGURES = ["theory_ct.png", "theory_crossings.png", "theory_cluster.png", "theor
 
 def test_figure_script_writes_every_figure(tmp_path):
     out = tmp_path / "figures"
-    env = dict(os.environ, MPLBACKEND="Agg")
-    proc = subprocess.run([sys.executable, str(REPO / "scripts" / "theory_figures.py"),
-                           "--out", str(out)], capture_output=True, text=True, env=env,
-                          timeout=600)
-    assert proc.returncode == 0, proc.stderr
+    run_script("theory_figures.py", "--out", out)
     for name in FIGURES:
         path = out / name
         assert path.is_file(), name
