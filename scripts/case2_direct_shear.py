@@ -90,7 +90,7 @@ def sweep(quick):
 class ShearBox:
     """The 16 grains, the six rigid box pieces and the engine list of one test."""
 
-    def __init__(self, capnmm, suction, spacing, update_period):
+    def __init__(self, suction, spacing, update_period):
         from capnmm import (O, AabbCollider, CapillaryEngine, ForceResetter, Grain, GrainMat,
                             Ig2_Polygon_Polygon_VertexEdgeGeom, InteractionLoop,
                             Ip2_GrainMat_GrainMat_ContactPhys,
@@ -176,10 +176,10 @@ class ShearBox:
             b.velocity = (speed, 0.0)
 
 
-def run_test(capnmm, suction, spacing, rate=1.0, update_period=50, samples=400, log=None):
+def run_test(suction, spacing, rate=1.0, update_period=50, samples=400, log=None):
     """One test at suction [Pa] (None: dry) and `rate` times the full shear rate. Returns the
     history (dict of arrays), the peak tau [Pa] and the box (for the pictures)."""
-    box = ShearBox(capnmm, suction, spacing, update_period)
+    box = ShearBox(suction, spacing, update_period)
     O = box.O
     O.run(SETTLE_STEPS)
     settled_unbalanced = O.unbalancedForce
@@ -258,7 +258,7 @@ def write_history(history, path):
 
 def main(argv=None):
     args = parse_args(argv)
-    capnmm = import_capnmm("case2_direct_shear")
+    import_capnmm("case2_direct_shear")
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -273,7 +273,7 @@ def main(argv=None):
 
     # 1. Dry: no water, so nothing presses the grains together.
     log("case2: dry test")
-    dry, dry_peak, box = run_test(capnmm, None, spacing, log=log)
+    dry, dry_peak, box = run_test(None, spacing, log=log)
     patches = box.O.coverCounts()["patches"]
     draw_failure(box, out / "failure_dry.png", "dry")
 
@@ -283,7 +283,7 @@ def main(argv=None):
         r = rr * R
         suction = ref.TS / r
         log(f"case2: Sm = {suction / 1e3:.2f} kPa (r = {rr:.2f} R)")
-        history, peak, box = run_test(capnmm, suction, spacing, log=log)
+        history, peak, box = run_test(suction, spacing, log=log)
         cap = box.capillary
         rows.append(dict(suction=suction, radius=r, saturation=cap.saturation,
                          nMenisci=cap.nMenisci, chi=cap.chi, tau_cap=peak,
@@ -306,7 +306,7 @@ def main(argv=None):
     for rr in ([0.15] if args.quick else [0.1, 0.2]):
         k = radii.index(rr)
         log(f"case2: half rate at Sm = {rows[k]['suction'] / 1e3:.2f} kPa")
-        _, slow, _ = run_test(capnmm, rows[k]["suction"], spacing, rate=0.5, log=log)
+        _, slow, _ = run_test(rows[k]["suction"], spacing, rate=0.5, log=log)
         rate_checks.append(dict(suction=rows[k]["suction"], tau_full=rows[k]["tau_cap"],
                                 tau_half=slow, change=slow / rows[k]["tau_cap"] - 1))
         log(f"    half-rate peak {slow:.1f} Pa ({rate_checks[-1]['change']:+.2%})")

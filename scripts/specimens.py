@@ -71,7 +71,7 @@ def saturations(quick):
             0.85, 0.9, 0.95, 0.97]
 
 
-def specimen_bodies(capnmm, skeleton, width, height):
+def specimen_bodies(skeleton, width, height):
     """The grains and the sample box (bottom plate, side walls) around [0, width] x [0, height]."""
     from capnmm import Polygon, rectangle
     side = 0.5 * (BOX[0] - width)
@@ -162,7 +162,7 @@ def main(argv=None):
                                         seed=args.seed)
         log(f"specimens: {name}: {skeleton.count} grains, porosity {skeleton.porosity:.4f}, "
             f"d50 {skeleton.d50 * 1e3:.4f} mm, d60/d10 {skeleton.cu:.3f}")
-        grains, walls = specimen_bodies(capnmm, skeleton, width, height)
+        grains, walls = specimen_bodies(skeleton, width, height)
         perimeter = sum(g.perimeter for g in grains)
         touching = 2 * sum(length for _, _, length in skeleton.contacts) / perimeter
         on_walls = wall_face_length(skeleton.polygons, width) / perimeter
