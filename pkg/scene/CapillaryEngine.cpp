@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "core/errors.hpp"
 #include "scene/scene.hpp"
@@ -79,6 +80,14 @@ void CapillaryEngine::update(const Scene& scene) {
   loads_ = loadsOf(*result_, scene, options.surfaceTension);
   lastUpdate_ = scene.iter;
   ++updates_;
+}
+
+void CapillaryEngine::restore(std::optional<CapillaryResult> result,
+                              std::vector<BoundaryLoad> loads, long lastUpdate, long updates) {
+  result_ = std::move(result);
+  loads_ = std::move(loads);
+  lastUpdate_ = lastUpdate;
+  updates_ = updates;
 }
 
 void CapillaryEngine::action(Scene& scene) {

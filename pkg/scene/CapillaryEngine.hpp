@@ -19,6 +19,13 @@ namespace capnmm {
 /// consistent nodal force of the uniform load) and the surface tension Ts at every contact line
 /// (along the meniscus) into BoundaryLoads; every step it adds the last loads to the bodies. Put it
 /// after the InteractionLoop, before the integrator.
+///
+/// A Scene checkpoint holds the engine's dynamic state: the control targets (conserveWater turns
+/// a radius or suction control into a water-area one), the step and count of the last solve, the
+/// loads being applied and the last result (as the CLI writes it, without the wetted pieces,
+/// which live on as the loads). After loadCheckpoint result() is that last solve, so the Python
+/// attributes read what they read in the uninterrupted run, a volume control warm-starts from
+/// its radius, and the next solve comes at the same step.
 class CapillaryEngine : public Engine {
  public:
   void action(Scene& scene) override;
@@ -42,7 +49,12 @@ class CapillaryEngine : public Engine {
   const std::optional<CapillaryResult>& result() const { return result_; }
   /// The loads applied each step (from the last solve).
   const std::vector<BoundaryLoad>& loads() const { return loads_; }
-  long updates() const { return updates_; }  ///< solves so far
+  long updates() const { return updates_; }        ///< solves so far
+  long lastUpdate() const { return lastUpdate_; }  ///< scene.iter of the last solve
+  /// Puts back the state of a checkpoint: the last solve (none before the first), its loads and
+  /// the step and count of solves.
+  void restore(std::optional<CapillaryResult> result, std::vector<BoundaryLoad> loads,
+               long lastUpdate, long updates);
 
   /// The loads of a solve on the scene's current bodies.
   static std::vector<BoundaryLoad> loadsOf(const CapillaryResult& result, const Scene& scene,

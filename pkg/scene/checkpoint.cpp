@@ -9,6 +9,7 @@
 
 #include "core/errors.hpp"
 #include "io/json_io.hpp"
+#include "scene/CapillaryEngine.hpp"
 #include "scene/InteractionLoop.hpp"
 #include "scene/scene.hpp"
 
@@ -71,9 +72,31 @@ Json bodyJson(const Body& b) {
   return j;
 }
 
-Json engineJson(const Engine& e) {
+// The capillary engine's dynamic state: control targets, solve counters, loads, last result.
+Json capillaryJson(const CapillaryEngine& c, const std::string& f) {
+  Json loads = Json::array();
+  for (std::size_t k = 0; k < c.loads().size(); ++k) {
+    const BoundaryLoad& l = c.loads()[k];
+    const std::string g = f + ".loads[" + std::to_string(k) + "]";
+    loads.push_back({{"body", l.body},
+                     {"edge", l.edge},
+                     {"t", finite(l.t, g + ".t")},
+                     {"force", vec2Json(l.force, g + ".force")}});
+  }
+  return {{"radius", finite(c.radius, f + ".radius")},
+          {"suction", finite(c.suction, f + ".suction")},
+          {"waterArea", finite(c.waterArea, f + ".waterArea")},
+          {"lastUpdate", c.lastUpdate()},
+          {"updates", c.updates()},
+          {"loads", loads},
+          {"result", c.result() ? Json(capillaryResultToJson(*c.result())) : Json()}};
+}
+
+Json engineJson(const Engine& e, std::size_t index) {
   Json j;
   j["class"] = e.className();
+  if (const auto* c = dynamic_cast<const CapillaryEngine*>(&e))
+    j["capillary"] = capillaryJson(*c, "engines[" + std::to_string(index) + "].capillary");
   if (const auto* p = dynamic_cast<const PeriodicEngine*>(&e))
     j["periodic"] = {{"iterLast", p->iterLast}, {"virtLast", p->virtLast}, {"nDone", p->nDone}};
   if (const auto* loop = dynamic_cast<const InteractionLoop*>(&e)) {
@@ -104,6 +127,65 @@ Eigen::VectorXd vectorFrom(const Json& a, std::size_t size, const std::string& f
 Vec2 vec2From(const Json& a, const std::string& field) {
   const Eigen::VectorXd v = vectorFrom(a, 2, field);
   return Vec2(v[0], v[1]);
+}
+
+// A finite number, else an InputError naming the field (a NaN is written as null).
+Real numberFrom(const Json& x, const std::string& field) {
+  if (!x.is_number() || !std::isfinite(x.get<Real>()))
+    throw inputError(field, ": must be a finite number (got ", x.dump(), ")");
+  return x.get<Real>();
+}
+
+// Reads a capillary engine's state (capillaryJson) into c; with apply = false only checks.
+void restoreCapillary(const Json& j, CapillaryEngine& c, const Scene& scene, const std::string& f,
+                      bool apply) {
+  const Real radius = numberFrom(j.at("radius"), f + ".radius");
+  const Real suction = numberFrom(j.at("suction"), f + ".suction");
+  const Real waterArea = numberFrom(j.at("waterArea"), f + ".waterArea");
+  if (!(radius >= 0 && suction >= 0 && waterArea >= 0) ||
+      (radius > 0) + (suction > 0) + (waterArea > 0) != 1)
+    throw inputError(f, ": exactly one of radius, suction, waterArea must be > 0, none < 0 (got ",
+                     radius, ", ", suction, ", ", waterArea, ")");
+  const long lastUpdate = j.at("lastUpdate").get<long>(), updates = j.at("updates").get<long>();
+  if (updates < 0) throw inputError(f, ".updates: must be >= 0 (got ", updates, ")");
+  std::vector<BoundaryLoad> loads;
+  const Json& ls = j.at("loads");
+  if (!ls.is_array()) throw inputError(f, ".loads: must be an array");
+  for (std::size_t k = 0; k < ls.size(); ++k) {
+    const std::string g = f + ".loads[" + std::to_string(k) + "]";
+    BoundaryLoad l;
+    l.body = ls[k].at("body").get<int>();
+    if (l.body < 0 || static_cast<std::size_t>(l.body) >= scene.bodies().size())
+      throw inputError(g, ".body: ", l.body, " is not a body id (the scene has ",
+                       scene.bodies().size(), " bodies)");
+    l.edge = ls[k].at("edge").get<std::size_t>();
+    const std::size_t edges = scene.body(l.body).reference().size();
+    if (l.edge >= edges)
+      throw inputError(g, ".edge: ", l.edge, " is not an edge of body ", l.body, " (", edges,
+                       " edges)");
+    l.t = numberFrom(ls[k].at("t"), g + ".t");
+    if (!(l.t >= 0 && l.t <= 1)) throw inputError(g, ".t: must be in [0, 1] (got ", l.t, ")");
+    const Json& force = ls[k].at("force");
+    if (!force.is_array() || force.size() != 2) throw inputError(g, ".force: must be [x, y]");
+    l.force = Vec2(numberFrom(force[0], g + ".force.x"), numberFrom(force[1], g + ".force.y"));
+    loads.push_back(l);
+  }
+  std::optional<CapillaryResult> result;
+  if (!j.at("result").is_null()) {
+    try {
+      result = capillaryResultFromJson(j.at("result"));
+    } catch (const InputError& e) {
+      throw inputError(f, ".result.", e.what());
+    }
+    if (result->bodies.size() != scene.bodies().size())
+      throw inputError(f, ".result.bodies: ", result->bodies.size(), " in the checkpoint, ",
+                       scene.bodies().size(), " in the scene");
+  }
+  if (result.has_value() != (updates > 0))
+    throw inputError(f, ".result: ", result ? "present" : "absent", " after ", updates, " solves");
+  if (!apply) return;
+  c.radius = radius, c.suction = suction, c.waterArea = waterArea;
+  c.restore(std::move(result), std::move(loads), lastUpdate, updates);
 }
 
 // Reads one body's state into b; with apply = false only checks (nothing changes).
@@ -163,11 +245,13 @@ void restoreBody(const Json& j, Body& b, bool apply) {
   b.updateBoundary();
 }
 
-void restoreEngine(const Json& j, Engine& e, std::size_t index, bool apply) {
+void restoreEngine(const Json& j, Engine& e, std::size_t index, const Scene& scene, bool apply) {
   const std::string f = "engines[" + std::to_string(index) + "]";
   if (j.at("class").get<std::string>() != e.className())
     throw inputError(f, ".class: ", j.at("class").get<std::string>(), " in the checkpoint, ",
                      e.className(), " in the scene");
+  if (auto* c = dynamic_cast<CapillaryEngine*>(&e))
+    restoreCapillary(j.at("capillary"), *c, scene, f + ".capillary", apply);
   if (auto* p = dynamic_cast<PeriodicEngine*>(&e)) {
     const Json& q = j.at("periodic");
     const long iterLast = q.at("iterLast").get<long>(), nDone = q.at("nDone").get<long>();
@@ -216,7 +300,7 @@ void restore(const Json& doc, Scene& scene, bool apply) {
                      " in the scene");
   for (std::size_t i = 0; i < bodies.size(); ++i) restoreBody(bodies[i], *scene.bodies()[i], apply);
   for (std::size_t i = 0; i < engines.size(); ++i)
-    restoreEngine(engines[i], *scene.engines[i], i, apply);
+    restoreEngine(engines[i], *scene.engines[i], i, scene, apply);
   const Real time = doc.at("time").get<Real>(), dt = doc.at("dt").get<Real>();
   const long iter = doc.at("iter").get<long>();
   const Json& e = doc.at("energy");
@@ -255,7 +339,8 @@ void saveCheckpoint(const Scene& scene, const std::string& path) {
   doc["bodies"] = Json::array();
   for (const auto& b : scene.bodies()) doc["bodies"].push_back(bodyJson(*b));
   doc["engines"] = Json::array();
-  for (const auto& en : scene.engines) doc["engines"].push_back(engineJson(*en));
+  for (std::size_t i = 0; i < scene.engines.size(); ++i)
+    doc["engines"].push_back(engineJson(*scene.engines[i], i));
   writeFileAtomic(path, doc.dump());
 }
 

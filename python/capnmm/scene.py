@@ -165,7 +165,8 @@ class Scene:
 
     def saveCheckpoint(self, path):
         """Writes the dynamic state (clock, every body's state, contact histories, engine
-        counters) to a JSON file, atomically, to resume a long run with loadCheckpoint."""
+        counters, a CapillaryEngine's loads, targets and last result) to a JSON file,
+        atomically, to resume a long run with loadCheckpoint."""
         self._sync_engines()
         self._core.saveCheckpoint(str(path))
 

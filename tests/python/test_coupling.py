@@ -308,3 +308,33 @@ def test_engine_treats_faces_a_hair_apart_as_touching_by_default():
     bridge = polygon_flat_pair_bridge(R, 36, r, Ts=TS)
     assert pulls[None] == pytest.approx(bridge["force_contact"], rel=1e-4)
     assert pulls[0.0] == pytest.approx(bridge["force_film"], rel=1e-4)
+
+
+def test_checkpoint_between_water_updates_resumes_bit_for_bit(tmp_path):
+    """Saved 2 steps after a water update (updatePeriod 7) with the water held, a rebuilt scene
+    that loads the file applies the same loads, solves at the same steps from the held area and
+    ends with the uninterrupted run's DOFs and water."""
+    mat = GrainMat(young=1e9, poisson=0.3, density=3000, frictionAngle=math.radians(25))
+
+    def build():
+        O.reset()
+        O.bodies.append([Grain(gon(x, 0), material=mat, spacing=0.5 * R)
+                         for x in (-1.1 * R, 1.1 * R)])
+        cap = CapillaryEngine(suction=TS / (0.4 * R), conserveWater=True, updatePeriod=7)
+        O.engines = loop(cap, damping=0.0)
+        return cap
+
+    build()
+    O.run(100)
+    O.saveCheckpoint(tmp_path / "state.json")
+    O.run(60)
+    reference = [b.displacements.copy() for b in O.bodies]
+    cap = O.engines[3]
+    updates, area, saturation = cap.updates, cap.waterArea, cap.saturation
+    cap = build()
+    O.loadCheckpoint(tmp_path / "state.json")
+    assert O.iter == 100 and cap.updates == 15 and cap.nMenisci == 2   # the last solve's result
+    O.run(60)
+    for b, u in zip(O.bodies, reference):
+        assert np.array_equal(b.displacements, u)
+    assert (cap.updates, cap.waterArea, cap.saturation) == (updates, area, saturation)

@@ -1,14 +1,18 @@
 // SPDX-License-Identifier: MIT
 // A run saved to a checkpoint and resumed in a freshly built scene continues bit for bit as the
-// uninterrupted run (determinism of the step and completeness of the saved state); a checkpoint
-// of a different scene is rejected without touching it.
+// uninterrupted run (determinism of the step and completeness of the saved state), with a
+// capillary engine too between two of its water updates; a checkpoint of a different scene, or
+// a damaged capillary entry, is rejected without touching it.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
 
 #include "core/errors.hpp"
 #include "scene/CallbackEngine.hpp"
+#include "scene/CapillaryEngine.hpp"
 #include "scene/checkpoint.hpp"
 #include "scene_fixtures.hpp"
 
@@ -101,6 +105,102 @@ TEST(Checkpoint, ResumedRunIsBitForBitTheUninterruptedOne) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("path: "), std::string::npos) << e.what();
   }
+  std::filesystem::remove(path);
+}
+
+constexpr Real kR = 1e-5;      // capillary grains' radius [m]
+constexpr Real kTs = 0.07275;  // surface tension [N/m]
+
+// Two soft free 36-gon grains 0.2 R apart that a water bridge draws together; the water is
+// re-solved every 7 steps (engine 3, before the integrator).
+std::shared_ptr<CapillaryEngine> bridge(Scene& scene) {
+  for (Real x : {-1.1 * kR, 1.1 * kR}) {
+    std::vector<Vec2> v;
+    for (int i = 0; i < 36; ++i) v.push_back(Vec2(x, 0) + kR * unitAt(2 * kPi * i / 36));
+    scene.addBody(testing::grain(ConvexPolygon(v, "36-gon"), 1e9, 0.3, 3000, 0.5 * kR, 0.4));
+  }
+  testing::standardEngines(scene, 0.01 * kR);
+  auto cap = std::make_shared<CapillaryEngine>();
+  cap->updatePeriod = 7;
+  scene.engines.insert(scene.engines.end() - 1, cap);
+  return cap;
+}
+
+// Runs 100 steps, saves, runs 60 more; a second scene loads the file and runs the same 60:
+// the same DOFs, solves and last result.
+void expectCapillaryResume(const std::function<void(CapillaryEngine&)>& control) {
+  const auto path = std::filesystem::temp_directory_path() / "capnmm_capillary_checkpoint.json";
+  Scene a;
+  auto capA = bridge(a);
+  control(*capA);
+  a.run(100);  // 100 = 14 * 7 + 2: between two solves
+  saveCheckpoint(a, path.string());
+  a.run(60);
+
+  Scene b;
+  auto capB = bridge(b);
+  control(*capB);
+  loadCheckpoint(b, path.string());
+  ASSERT_TRUE(capB->result());
+  EXPECT_EQ(capB->updates(), 15);
+  b.run(60);
+  std::filesystem::remove(path);
+  EXPECT_EQ(snapshot(a), snapshot(b));
+  EXPECT_EQ(capA->updates(), capB->updates());
+  EXPECT_EQ(capA->waterArea, capB->waterArea);
+  EXPECT_EQ(capA->result()->radius, capB->result()->radius);
+  EXPECT_EQ(capA->result()->iterations, capB->result()->iterations);
+  EXPECT_EQ(capB->result()->nMenisci, 2);  // one bridge, on target
+  EXPECT_TRUE(capB->result()->areaMatched);
+  // The bridge did move the grains within the resumed part.
+  EXPECT_GT(testing::centroidDisplacement(b.body(0)).x(), 0);
+}
+
+TEST(Checkpoint, CapillaryRunWithHeldWaterResumesBitForBitBetweenUpdates) {
+  expectCapillaryResume([](CapillaryEngine& c) {
+    c.suction = kTs / (0.4 * kR);
+    c.conserveWater = true;  // from the first solve on: its water area, warm-started
+  });
+}
+
+TEST(Checkpoint, CapillaryRunWithVolumeControlResumesBitForBitBetweenUpdates) {
+  expectCapillaryResume([](CapillaryEngine& c) { c.waterArea = 0.05 * kR * kR; });
+}
+
+TEST(Checkpoint, DamagedCapillaryEntryIsRejectedNamingTheField) {
+  const auto path = std::filesystem::temp_directory_path() / "capnmm_capillary_damaged.json";
+  Scene a;
+  bridge(a)->suction = kTs / (0.4 * kR);
+  a.run(10);
+  saveCheckpoint(a, path.string());
+  std::ifstream in(path);
+  const nlohmann::json good = nlohmann::json::parse(in);
+  ASSERT_GT(good.at("engines").at(3).at("capillary").at("loads").size(), 0u);
+
+  Scene b;
+  auto cap = bridge(b);
+  cap->suction = kTs / (0.4 * kR);
+  b.run(3);
+  const std::vector<Real> before = snapshot(b);
+  auto expectRejected = [&](const std::string& member, const nlohmann::json& value,
+                            const std::string& field) {
+    nlohmann::json bad = good;
+    bad["engines"][3]["capillary"]["loads"][0][member] = value;
+    std::ofstream(path) << bad.dump();
+    try {
+      loadCheckpoint(b, path.string());
+      ADD_FAILURE() << "damaged " << field << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field + ": "), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(snapshot(b), before);
+    EXPECT_EQ(b.iter, 3);
+    EXPECT_EQ(cap->updates(), 1);
+  };
+  // A NaN is written as null.
+  expectRejected("force", nlohmann::json::array({nullptr, 0.0}),
+                 "engines[3].capillary.loads[0].force.x");
+  expectRejected("body", 2, "engines[3].capillary.loads[0].body");
   std::filesystem::remove(path);
 }
 
