@@ -11,6 +11,8 @@ Run
     --quick     one seed per specimen (for CI); default: also 20 more seeds for the spread
     --out DIR   output folder (default: out/skeleton under the repository root)
     --seed N    seed of the pictured skeletons (default 1)
+    --size M    grain size the grading refers to: area (default, sqrt(4A/pi)), feret_max or
+                feret_min (largest, smallest caliper width)
 
 Description
 ===========
@@ -20,7 +22,7 @@ d60/d10 = 2.7 (A) or 1.3 (B), log-normal by mass. capnmm.pack.generate draws the
 fits a power diagram whose cells have the grains' areas over (1 - porosity), and cuts each
 cell to its grain with the default cut="contact": chosen neighbours keep their shared cell edge
 and touch along it, the other edges move inward (doc/skeleton.md). Grain size d is the
-area-equivalent diameter sqrt(4A/pi).
+area-equivalent diameter sqrt(4A/pi), or the caliper width chosen with --size.
 
 Check (exit status 1 if it fails), for every skeleton made: porosity within 1 percentage point
 of the target, d50 within 5 %, d60/d10 within 10 %.
@@ -46,6 +48,8 @@ from script_support import REPO, atomic_write, import_capnmm, save_png
 WIDTH, HEIGHT, POROSITY, D50 = 0.55e-3, 0.6e-3, 0.21, 0.053e-3  # [m], [-], [m]
 SPECIMENS = {"A": 2.7, "B": 1.3}                                 # d60/d10
 SPREAD_SEEDS = range(100, 120)
+SIZE_LABELS = {"area": "d = sqrt(4A/pi)", "feret_max": "largest caliper width d",
+               "feret_min": "smallest caliper width d"}
 
 
 def parse_args(argv=None):
@@ -55,6 +59,8 @@ def parse_args(argv=None):
                    help="output folder (default: %(default)s)")
     p.add_argument("--seed", type=int, default=1,
                    help="seed of the pictures (default: %(default)s)")
+    p.add_argument("--size", choices=SIZE_LABELS, default="area",
+                   help="grain-size measure of the grading (default: %(default)s)")
     return p.parse_args(argv)
 
 
@@ -116,7 +122,7 @@ def plot_packings(skeletons, path):
     save_png(fig, path)
 
 
-def plot_grading(skeletons, path):
+def plot_grading(skeletons, measure, path):
     import matplotlib.pyplot as plt
     import matplotlib
     import matplotlib.ticker
@@ -130,7 +136,7 @@ def plot_grading(skeletons, path):
         ax.step(size * 1e3, 100 * passing, where="post", color=colour,
                 label=f"{name} generated (d50 {s.d50 * 1e3:.4f} mm, cu {s.cu:.3f})")
     ax.axhline(50, color="0.7", lw=0.5)
-    ax.set_xlabel("grain size d = sqrt(4A/pi) [mm]")
+    ax.set_xlabel(f"grain size: {SIZE_LABELS[measure]} [mm]")
     ax.set_ylabel("mass passing [%]")
     ax.set_ylim(0, 100)
     ax.xaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda x, _: f"{x:g}"))
@@ -150,7 +156,8 @@ def main(argv=None):
     skeletons, results, ok = {}, {}, True
     for name, cu in SPECIMENS.items():
         t = time.perf_counter()
-        s = capnmm.pack.generate(WIDTH, HEIGHT, POROSITY, d50=D50, cu=cu, seed=args.seed)
+        s = capnmm.pack.generate(WIDTH, HEIGHT, POROSITY, d50=D50, cu=cu, seed=args.seed,
+                                 size=args.size)
         seconds = time.perf_counter() - t
         skeletons[name], results[name] = s, summary(s, seconds)
         ok = ok and within_targets(s, cu)
@@ -165,7 +172,8 @@ def main(argv=None):
         for name, cu in SPECIMENS.items():
             errs = []
             for seed in SPREAD_SEEDS:
-                s = capnmm.pack.generate(WIDTH, HEIGHT, POROSITY, d50=D50, cu=cu, seed=seed)
+                s = capnmm.pack.generate(WIDTH, HEIGHT, POROSITY, d50=D50, cu=cu, seed=seed,
+                                         size=args.size)
                 ok = ok and within_targets(s, cu)
                 errs.append(errors(s, cu) + (s.count, s.coordination))
             e = np.array(errs)
@@ -184,7 +192,7 @@ def main(argv=None):
 
     # 3. Figures and results.
     plot_packings(skeletons, args.out / "packing.png")
-    plot_grading(skeletons, args.out / "gsd.png")
+    plot_grading(skeletons, args.size, args.out / "gsd.png")
     text = (json.dumps(results, indent=2) + "\n").encode()
     atomic_write(args.out / "results.json", lambda f: f.write(text))
     print("check ok" if ok else "check FAILED: a target was missed")

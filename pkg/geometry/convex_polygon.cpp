@@ -45,6 +45,25 @@ Real distanceToRing(const std::vector<Vec2>& ring, const Vec2& p) {
   return std::sqrt(best);
 }
 
+Real feretMax(const std::vector<Vec2>& ring) {
+  Real best = 0;
+  for (std::size_t i = 0; i < ring.size(); ++i)
+    for (std::size_t j = i + 1; j < ring.size(); ++j)
+      best = std::max(best, (ring[j] - ring[i]).squaredNorm());
+  return std::sqrt(best);
+}
+
+Real feretMin(const std::vector<Vec2>& ring) {
+  Real best = std::numeric_limits<Real>::infinity();
+  for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
+    const Vec2 e = ring[(i + 1) % n] - ring[i];
+    Real width = 0;
+    for (const Vec2& p : ring) width = std::max(width, std::abs(cross(e, p - ring[i])));
+    best = std::min(best, width / e.norm());
+  }
+  return best;
+}
+
 namespace {
 
 // Diagonal of the bounding box: the length scale for relative tolerances.

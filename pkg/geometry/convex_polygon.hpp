@@ -70,4 +70,13 @@ bool insideRing(const std::vector<Vec2>& ring, const Vec2& p);
 /// Distance from p to the nearest edge of the closed polyline [m].
 Real distanceToRing(const std::vector<Vec2>& ring, const Vec2& p);
 
+/// Maximum Feret diameter of a convex ring: its largest caliper width, the longest distance
+/// between two vertices [m].
+Real feretMax(const std::vector<Vec2>& ring);
+
+/// Minimum Feret diameter of a convex ring (either orientation): its smallest caliper width, the
+/// narrowest slot it passes through. A convex polygon's narrowest caliper lies flush with an edge,
+/// so this is the least, over edges, of the farthest vertex's distance from the edge's line [m].
+Real feretMin(const std::vector<Vec2>& ring);
+
 }  // namespace capnmm

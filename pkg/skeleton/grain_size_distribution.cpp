@@ -37,6 +37,13 @@ GrainSizeDistribution::GrainSizeDistribution(std::vector<Real> passing, std::vec
     number_[k] = number_[k - 1] + segmentNumber(p_[k] - p_[k - 1], logd_[k - 1], logd_[k]);
 }
 
+GrainSizeDistribution GrainSizeDistribution::stretched(Real factor, Real stretch) const {
+  const Real logD50 = std::log(sizeAtPassing(0.5));
+  std::vector<Real> logSize = logd_;
+  for (Real& l : logSize) l = std::log(factor) + logD50 + stretch * (l - logD50);
+  return GrainSizeDistribution(p_, std::move(logSize));
+}
+
 GrainSizeDistribution GrainSizeDistribution::logNormal(Real d50, Real cu, Real truncation) {
   if (!(std::isfinite(d50) && d50 > 0)) throw inputError("d50: must be > 0 (got ", d50, ")");
   if (!(std::isfinite(cu) && cu > 1 && cu < 1e3))

@@ -11,7 +11,8 @@
 namespace capnmm {
 
 /// Target grading: mass fraction passing P against grain size d [m], d the area-equivalent
-/// diameter sqrt(4 A / pi) (in 2D mass is density times area). Stored as nodes (P, ln d), linear
+/// diameter sqrt(4 A / pi) or a caliper width (SkeletonOptions::size; in 2D mass is density
+/// times area). Stored as nodes (P, ln d), linear
 /// in ln d between nodes (a straight line on the usual semi-log grading plot).
 class GrainSizeDistribution {
  public:
@@ -23,6 +24,10 @@ class GrainSizeDistribution {
   /// exactly 0 (first point) to exactly 1 (last point). Throws InputError naming "passing".
   static GrainSizeDistribution tabulated(const std::vector<Real>& sizes,
                                          const std::vector<Real>& passing);
+
+  /// The curve with each size d mapped to factor * d50 * (d / d50)^stretch (factor, stretch > 0):
+  /// d50 times factor, d60/d10 to the power stretch, the same mass fractions.
+  GrainSizeDistribution stretched(Real factor, Real stretch) const;
 
   Real sizeAtPassing(Real p) const;  ///< d [m] at mass fraction passing p in [0, 1]
   Real passingAtSize(Real d) const;  ///< mass fraction passing at size d [m], in [0, 1]

@@ -2,6 +2,7 @@
 #include "skeleton/skeleton_generator.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -14,7 +15,8 @@ namespace capnmm {
 
 namespace {
 
-void validate(const GrainSizeDistribution& grading, const SkeletonOptions& o) {
+// Throws InputError naming the first option out of range.
+void validate(const SkeletonOptions& o) {
   if (!(std::isfinite(o.width) && o.width > 0))
     throw inputError("width: must be > 0 (got ", o.width, ")");
   if (!(std::isfinite(o.height) && o.height > 0))
@@ -29,6 +31,14 @@ void validate(const GrainSizeDistribution& grading, const SkeletonOptions& o) {
     throw inputError("cut: must be Contact or Shrink (got ", static_cast<int>(o.cut), ")");
   if (o.maxContacts < 1 || o.maxContacts > 12)
     throw inputError("maxContacts: must be in [1, 12] (got ", o.maxContacts, ")");
+  if (o.size != GrainSizeMeasure::Area && o.size != GrainSizeMeasure::FeretMax &&
+      o.size != GrainSizeMeasure::FeretMin)
+    throw inputError("size: must be Area, FeretMax or FeretMin (got ", static_cast<int>(o.size),
+                     ")");
+}
+
+// Throws unless the largest grain of `grading` is at most half the box's short side.
+void checkLargestGrain(const GrainSizeDistribution& grading, const SkeletonOptions& o) {
   const Real side = std::min(o.width, o.height);
   if (grading.maxSize() > 0.5 * side)
     throw inputError("width, height: the largest grain (", grading.maxSize(),
@@ -136,10 +146,9 @@ void contactGrains(const std::vector<PowerCell>& cells, const std::vector<Real>&
   }
 }
 
-}  // namespace
-
-Skeleton generateSkeleton(const GrainSizeDistribution& grading, const SkeletonOptions& o) {
-  validate(grading, o);
+// The skeleton whose area-equivalent diameters follow `grading` (options validated).
+Skeleton generateByArea(const GrainSizeDistribution& grading, const SkeletonOptions& o) {
+  checkLargestGrain(grading, o);
   const Aabb box{Vec2(0, 0), Vec2(o.width, o.height)};
   const Real boxArea = o.width * o.height, solidArea = (1 - o.porosity) * boxArea;
   const Real count = std::round(solidArea / grading.meanGrainArea());
@@ -229,6 +238,60 @@ Skeleton generateSkeleton(const GrainSizeDistribution& grading, const SkeletonOp
   out.d50 = sizeAtMassPassing(out.sizes, 0.5);
   out.d60 = sizeAtMassPassing(out.sizes, 0.6);
   return out;
+}
+
+// Replaces the skeleton's sizes and d10, d50, d60 by those in `measure` (mass = grain area).
+void measureSizes(Skeleton& s, GrainSizeMeasure measure) {
+  std::vector<Real> masses;
+  s.sizes.clear();
+  for (const std::vector<Vec2>& g : s.grains) {
+    s.sizes.push_back(grainSize(g, measure));
+    masses.push_back(signedArea(g));
+  }
+  s.d10 = sizeAtMassPassing(s.sizes, masses, 0.1);
+  s.d50 = sizeAtMassPassing(s.sizes, masses, 0.5);
+  s.d60 = sizeAtMassPassing(s.sizes, masses, 0.6);
+}
+
+constexpr Real kD50Tolerance = 0.005;  // relative d50 error in options.size that ends the passes
+constexpr Real kCuTolerance = 0.01;    // relative d60/d10 error that ends the passes
+constexpr int kMaxSizePasses = 8;      // generations at most for a caliper measure
+
+// The skeleton whose sizes in options.size follow `grading`: generations with the area grading
+// `grading`.stretched(f, s), f = s = 1 first. Each pass measures the gains
+// g50 = ln(achieved d50 / f) and gCu = ln(achieved d60/d10) / s (in the measure); the next pass
+// takes f = target d50 / exp(mean g50) and s = ln(target d60/d10) / mean gCu, averaged over the
+// passes so far (one skeleton's scatter is not chased). It stops once d50 and d60/d10 are within
+// tolerance; the pass closest to the target (largest relative error, cu's halved) is kept.
+Skeleton generateInMeasure(const GrainSizeDistribution& grading, const SkeletonOptions& o) {
+  const Real d50 = grading.sizeAtPassing(0.5);
+  const Real cu = grading.sizeAtPassing(0.6) / grading.sizeAtPassing(0.1);
+  Skeleton best;
+  Real factor = 1, stretch = 1, bestError = std::numeric_limits<Real>::infinity();
+  Real sumG50 = 0, sumGCu = 0;
+  int pass = 0;
+  for (bool met = false; pass < kMaxSizePasses && !met;) {
+    Skeleton s = generateByArea(grading.stretched(factor, stretch), o);
+    measureSizes(s, o.size);
+    ++pass;
+    const Real achievedCu = s.d60 / s.d10;
+    const Real e50 = std::abs(s.d50 / d50 - 1), eCu = std::abs(achievedCu / cu - 1);
+    met = e50 <= kD50Tolerance && eCu <= kCuTolerance;
+    sumG50 += std::log(s.d50 / factor), sumGCu += std::log(achievedCu) / stretch;
+    factor = d50 / std::exp(sumG50 / pass), stretch = std::log(cu) / (sumGCu / pass);
+    if (const Real error = std::max(e50, 0.5 * eCu); error < bestError)
+      best = std::move(s), bestError = error;
+  }
+  best.passes = pass;
+  return best;
+}
+
+}  // namespace
+
+Skeleton generateSkeleton(const GrainSizeDistribution& grading, const SkeletonOptions& o) {
+  validate(o);
+  return o.size == GrainSizeMeasure::Area ? generateByArea(grading, o)
+                                          : generateInMeasure(grading, o);
 }
 
 }  // namespace capnmm

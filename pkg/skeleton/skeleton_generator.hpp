@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "skeleton/grading.hpp"
 #include "skeleton/grain_size_distribution.hpp"
 
 namespace capnmm {
@@ -26,6 +27,7 @@ struct SkeletonOptions {
   Real minEdge = 0.1;      ///< shortest edge made by the cut, or contact, times d, in [0, 0.5)
   GrainCut cut = GrainCut::Contact;
   int maxContacts = 4;  ///< Contact: most neighbours a grain is made to touch, in [1, 12]
+  GrainSizeMeasure size = GrainSizeMeasure::Area;  ///< the size the grading refers to
 };
 
 /// Two grains touching along a segment of the cell edge they share.
@@ -37,12 +39,13 @@ struct GrainContact {
 /// A generated skeleton and what it achieved.
 struct Skeleton {
   std::vector<std::vector<Vec2>> grains;  ///< convex, anticlockwise vertices [m]
-  std::vector<Real> sizes;                ///< area-equivalent diameters sqrt(4 A / pi) [m]
+  std::vector<Real> sizes;                ///< grain sizes in options.size [m]
   Real porosity = 0;                      ///< 1 - sum of grain areas / box area
-  Real d10 = 0, d50 = 0, d60 = 0;         ///< sizes at 10, 50, 60 % mass passing [m]
+  Real d10 = 0, d50 = 0, d60 = 0;         ///< sizes at 10, 50, 60 % mass (area) passing [m]
   std::vector<GrainContact> contacts;     ///< touching pairs, by first then second grain
   Real cellAreaError = 0;                 ///< max relative cell-area error of the weight fit
-  int newtonIterations = 0;               ///< Newton steps of the weight fits, in total
+  int newtonIterations = 0;               ///< Newton steps of the weight fits, of the pass kept
+  int passes = 1;                         ///< generations run to meet the grading in options.size
 };
 
 /// Draws N grain sizes from `grading` (N = solid area / mean grain area by number, stratified
@@ -55,6 +58,15 @@ struct Skeleton {
 /// up and the freed places are offered to the pairs not yet tried. Shrink: short cell edges are cut
 /// off and the cell is scaled about its centroid (no contacts). Grains lie inside their cells, so
 /// they never overlap. Throws InputError naming the option on bad input.
+///
+/// Sizes: `grading` is in options.size. Area: the grains are made with exactly the drawn
+/// area-equivalent sizes (one pass). FeretMax, FeretMin: a grain's caliper size is known only
+/// once it is cut, so the skeleton is made (same seed) for the area-equivalent grading
+/// grading.stretched(f, s), f = s = 1 first; each pass measures d50 and d60/d10 in the measure
+/// (mass = area), and the next takes the f and s that would meet the target with the gains
+/// (achieved d50 / f, ln(achieved d60/d10) / s) averaged over the passes so far. It stops when
+/// d50 is within 0.5 % and d60/d10 within 1 %, or after 8 passes, and returns the closest pass
+/// (Skeleton::passes). The grain count follows from the solid area and the stretched grading.
 Skeleton generateSkeleton(const GrainSizeDistribution& grading, const SkeletonOptions& options);
 
 }  // namespace capnmm

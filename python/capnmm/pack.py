@@ -6,8 +6,9 @@ target porosity.
     print(s.count, s.porosity, s.d50, s.cu)
     O.bodies.append([Polygon(v) for v in s.polygons])
 
-Grain size d is the area-equivalent diameter sqrt(4 A / pi); "passing" is the fraction of the
-solid mass (area, in 2D) in grains no larger than d. Method and limits: doc/skeleton.md.
+Grain size d is the area-equivalent diameter sqrt(4 A / pi) by default, or a caliper (Feret)
+width with generate(..., size="feret_max" | "feret_min"); "passing" is the fraction of the solid
+mass (area, in 2D) in grains no larger than d. Method and limits: doc/skeleton.md.
 """
 
 import numbers
@@ -17,34 +18,42 @@ import numpy as np
 from . import _capnmm
 from . import _checks
 
+SIZES = ("area", "feret_max", "feret_min")  # grain-size measures of generate(size=...)
+
 
 class Skeleton:
     """A generated skeleton (returned by generate()).
 
     polygons: list of (N, 2) arrays, convex, anticlockwise [m], inside [0, width] x [0, height].
-    sizes: (count,) area-equivalent diameters [m]. porosity: achieved 1 - solid area / box area.
-    d10, d50, d60 [m] and cu = d60 / d10: achieved, from the grains (grading() convention).
+    sizes: (count,) grain sizes [m] in the measure `size` ("area": sqrt(4A/pi), "feret_max",
+    "feret_min": largest, smallest caliper width). areas: (count,) grain areas [m^2].
+    porosity: achieved 1 - solid area / box area. d10, d50, d60 [m] and cu = d60 / d10: achieved,
+    from the grains (grading() convention; mass = area) in that measure. passes: generations run
+    to meet the grading in that measure (1 for "area").
     target: the GrainSizeDistribution aimed at. cellAreaError: max relative error of the
-    power-diagram cell areas (the fit behind the sizes). seed, cut: as given to generate().
+    power-diagram cell areas (the fit behind the sizes). seed, cut, size: as given to generate().
     contacts: touching pairs, a list of (i, j, length [m]) with i < j (grains i and j share a
     segment of that length on the power-cell edge between them; none with cut="shrink"). Contacts
     with the box walls are not listed.
     coordination: mean contacts per grain, 2 len(contacts) / count.
     """
 
-    def __init__(self, core, target, width, height, seed, cut):
+    def __init__(self, core, target, width, height, seed, cut, size):
         self.polygons = [np.asarray(g) for g in core.grains]
         for g in self.polygons:
             g.setflags(write=False)
         self.sizes = np.asarray(core.sizes)
         self.sizes.setflags(write=False)
+        self.areas = np.array([_capnmm.signedArea(g) for g in self.polygons])
+        self.areas.setflags(write=False)
+        self.passes = core.passes
         self.porosity = core.porosity
         self.d10, self.d50, self.d60 = core.d10, core.d50, core.d60
         self.cu = core.d60 / core.d10
         self.cellAreaError = core.cellAreaError
         self.contacts = core.contacts
         self.target = target
-        self.width, self.height, self.seed, self.cut = width, height, seed, cut
+        self.width, self.height, self.seed, self.cut, self.size = width, height, seed, cut, size
 
     @property
     def count(self):
@@ -57,8 +66,11 @@ class Skeleton:
         return 2 * len(self.contacts) / self.count
 
     def grading(self):
-        """(sizes ascending [m], mass fraction passing after each grain): see grading()."""
-        return grading(self.sizes)
+        """(sizes ascending [m], mass fraction passing after each grain): see grading(); the
+        mass is the grain area, whatever the size measure."""
+        order = np.argsort(self.sizes, kind="stable")
+        mass = np.cumsum(self.areas[order])
+        return self.sizes[order], mass / mass[-1]
 
     def __repr__(self):
         return (f"Skeleton({self.count} grains, porosity={self.porosity:.4f}, "
@@ -123,7 +135,7 @@ def target_grading(d50=None, cu=None, passing=None, truncation=2.0):
 
 
 def generate(width, height, porosity, d50=None, cu=None, passing=None, seed=0, relaxations=10,
-             min_edge=0.1, truncation=2.0, cut="contact", max_contacts=4):
+             min_edge=0.1, truncation=2.0, cut="contact", max_contacts=4, size="area"):
     """A skeleton in the box [0, width] x [0, height] [m] at `porosity` (void fraction, in (0, 1)).
 
     Grading: d50 [m] and cu = d60/d10 > 1 (log-normal by mass, truncated at `truncation`
@@ -141,7 +153,14 @@ def generate(width, height, porosity, d50=None, cu=None, passing=None, seed=0, r
     its centroid (every neighbour pair is left a gap of ~0.1 d at 21 %).
     min_edge: "contact" puts back a moved edge that would be shorter than min_edge * d and gives
     up a chosen contact shorter than min_edge * d; "shrink" cuts off cell edges shorter than
-    min_edge * d before scaling. Bad input raises ValueError naming the field.
+    min_edge * d before scaling (d the area-equivalent diameter here, whatever `size`).
+
+    size: the grain size the grading (d50, cu, passing) and the results (sizes, d10-d60, cu)
+    refer to: "area" (default, sqrt(4A/pi)), "feret_max" (largest caliper width, the longest
+    chord) or "feret_min" (smallest caliper width, the narrowest slot the grain passes). A
+    caliper grading is met by regenerating (same seed) with a rescaled and stretched area grading
+    until d50 and d60/d10 in that measure are within 0.5 % and 1 %, or 8 passes ran (the closest
+    is returned; doc/skeleton.md). Bad input raises ValueError naming the field.
     """
     width = _checks.positive("width", width)
     height = _checks.positive("height", height)
@@ -161,7 +180,10 @@ def generate(width, height, porosity, d50=None, cu=None, passing=None, seed=0, r
         raise ValueError(f"max_contacts: must be an integer (got {_checks._show(max_contacts)})")
     if not 1 <= max_contacts <= 12:
         raise ValueError(f"max_contacts: must be in [1, 12] (got {max_contacts})")
+    if not isinstance(size, str) or size not in SIZES:
+        raise ValueError(f"size: must be 'area', 'feret_max' or 'feret_min' "
+                         f"(got {_checks._show(size)})")
     target = target_grading(d50, cu, passing, truncation)
     core = _capnmm.generateSkeleton(target, width, height, porosity, int(seed), int(relaxations),
-                                    min_edge, cut, int(max_contacts))
-    return Skeleton(core, target, width, height, int(seed), cut)
+                                    min_edge, cut, int(max_contacts), size)
+    return Skeleton(core, target, width, height, int(seed), cut, size)

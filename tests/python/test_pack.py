@@ -3,7 +3,9 @@ d60/d10 = 2.7 and 1.3) meet the targets of issue 5 (porosity within 1 percentage
 within 5 %, d60/d10 within 10 %), have convex grains inside the box with no overlaps, are
 reproducible from the seed, and bad input raises ValueError naming the field. With the default
 cut="contact" neighbours touch along collinear segments with no gap (coordination number >= 2.6
-for A, >= 3 for B); cut="shrink" leaves every pair a gap and no contacts."""
+for A, >= 3 for B); cut="shrink" leaves every pair a gap and no contacts. With size="feret_max"
+or "feret_min" the grading targets are met in that caliper measure (recomputed here with numpy),
+and feret_max gives more grains than the area-equivalent size."""
 
 import numpy as np
 import pytest
@@ -22,10 +24,11 @@ def assert_valid(s):
         assert len(p) == len(v)                         # no collinear or repeated vertex
         assert v[:, 0].min() >= 0 and v[:, 1].min() >= 0
         assert v[:, 0].max() <= s.width and v[:, 1].max() <= s.height
-    # Touching grains share a segment up to round-off: a sliver of intersection at most.
+    # Touching grains share a segment up to round-off: a sliver of intersection at most (up to
+    # 2e-13 of the smaller grains of a caliper grading).
     for i in range(len(polys)):
         for j in range(i + 1, len(polys)):
-            assert capnmm.intersectionArea(polys[i], polys[j]) <= 1e-13 * polys[i].area, (i, j)
+            assert capnmm.intersectionArea(polys[i], polys[j]) <= 1e-12 * polys[i].area, (i, j)
     areas = sum(p.area for p in polys)
     assert s.porosity == pytest.approx(1 - areas / (s.width * s.height), abs=1e-12)
 
@@ -138,6 +141,64 @@ def test_same_seed_same_skeleton_other_seed_another():
     assert not np.array_equal(a.polygons[0], c.polygons[0])
 
 
+def caliper_widths(v):
+    """(largest, smallest) caliper width of the convex polygon v: the longest vertex distance,
+    and the least over edges of the farthest vertex's distance from the edge's line."""
+    largest = np.linalg.norm(v[:, None, :] - v[None, :, :], axis=2).max()
+    edges = np.roll(v, -1, axis=0) - v
+    rel = v[None, :, :] - v[:, None, :]                         # [edge, vertex, xy]
+    heights = np.abs(edges[:, None, 0] * rel[..., 1] - edges[:, None, 1] * rel[..., 0])
+    return largest, (heights.max(axis=1) / np.linalg.norm(edges, axis=1)).min()
+
+
+def mass_passing_size(sizes, masses, p):
+    """Size at mass fraction passing p: grain k (by size) at the middle of its mass step, ln d
+    linear between those points."""
+    order = np.argsort(sizes, kind="stable")
+    d, m = np.asarray(sizes)[order], np.asarray(masses)[order]
+    mid = (np.cumsum(m) - 0.5 * m) / m.sum()
+    return float(np.exp(np.interp(p, mid, np.log(d))))
+
+
+@pytest.mark.parametrize("size", ["feret_max", "feret_min"])
+@pytest.mark.parametrize("name, cu", [("A", 2.7), ("B", 1.3)])
+def test_caliper_size_grading_is_met_in_its_measure(name, cu, size):
+    s = pack.generate(W, H, POROSITY, d50=D50, cu=cu, seed=3, size=size)
+    assert s.size == size and 1 <= s.passes <= 8
+    assert abs(s.porosity - POROSITY) <= 0.01
+    assert_valid(s)
+    widths = np.array([caliper_widths(v) for v in s.polygons])
+    sizes = widths[:, 0] if size == "feret_max" else widths[:, 1]
+    assert np.allclose(s.sizes, sizes, rtol=1e-9)
+    areas = np.array([0.5 * abs(np.dot(v[:, 0], np.roll(v[:, 1], -1))
+                                - np.dot(v[:, 1], np.roll(v[:, 0], -1))) for v in s.polygons])
+    d10, d50, d60 = (mass_passing_size(sizes, areas, p) for p in (0.1, 0.5, 0.6))
+    assert d50 == pytest.approx(s.d50, rel=1e-9) and d60 / d10 == pytest.approx(s.cu, rel=1e-9)
+    assert abs(d50 / D50 - 1) <= 0.05
+    assert abs(d60 / d10 / cu - 1) <= 0.10
+
+
+@pytest.mark.parametrize("name, cu", [("A", 2.7), ("B", 1.3)])
+def test_feret_max_gives_more_grains_than_area(name, cu):
+    # Isodiametric inequality: a grain of largest caliper width D has area <= pi D^2 / 4, so its
+    # D exceeds its area-equivalent diameter; the same d50 in D means smaller, more grains.
+    by_area = pack.generate(W, H, POROSITY, d50=D50, cu=cu, seed=3)
+    by_feret = pack.generate(W, H, POROSITY, d50=D50, cu=cu, seed=3, size="feret_max")
+    assert by_feret.count > by_area.count
+
+
+def test_caliper_size_skeleton_is_reproducible():
+    a = pack.generate(W, H, POROSITY, d50=D50, cu=1.3, seed=11, size="feret_max")
+    b = pack.generate(W, H, POROSITY, d50=D50, cu=1.3, seed=11, size="feret_max")
+    assert a.count == b.count and a.d50 == b.d50 and a.contacts == b.contacts
+    assert all(np.array_equal(p, q) for p, q in zip(a.polygons, b.polygons))
+
+
+def test_bad_size_names_the_field_and_value():
+    with pytest.raises(ValueError, match="^size: .*'feret'"):
+        pack.generate(W, H, POROSITY, d50=D50, cu=2.7, size="feret")
+
+
 @pytest.mark.parametrize("kwargs, field", [
     (dict(porosity=1.5), "porosity"),
     (dict(porosity="0.2"), "porosity"),
@@ -155,6 +216,8 @@ def test_same_seed_same_skeleton_other_seed_another():
     (dict(cut="round"), "cut"),
     (dict(max_contacts=0), "max_contacts"),
     (dict(max_contacts=2.5), "max_contacts"),
+    (dict(size="sieve"), "size"),
+    (dict(size=None), "size"),
     (dict(width=0.1e-3), "width, height"),
 ])
 def test_bad_input_names_the_field(kwargs, field):

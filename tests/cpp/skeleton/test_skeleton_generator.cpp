@@ -4,7 +4,8 @@
 // point, d50 within 5 %, d60/d10 within 10 %), are convex, inside the box, free of overlaps,
 // and are reproducible from the seed. The default contact cut leaves neighbours touching along
 // collinear segments (coordination number >= 2.6 for A, >= 3 for B); the shrink cut leaves
-// every pair a gap.
+// every pair a gap. With a caliper size (FeretMax, FeretMin) the grading is met in that measure
+// and FeretMax gives more grains than the area-equivalent size.
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -23,12 +24,19 @@ SkeletonOptions specimenBox(std::uint64_t seed) {
   return o;
 }
 
+// Size of grain v in `measure`, from the geometry helpers.
+Real sizeOf(const std::vector<Vec2>& v, GrainSizeMeasure measure) {
+  if (measure == GrainSizeMeasure::FeretMax) return feretMax(v);
+  if (measure == GrainSizeMeasure::FeretMin) return feretMin(v);
+  return areaEquivalentDiameter(signedArea(v));
+}
+
 void expectValidSkeleton(const Skeleton& s, const SkeletonOptions& o) {
   std::vector<ConvexPolygon> polygons;
   for (std::size_t i = 0; i < s.grains.size(); ++i) {
     polygons.emplace_back(s.grains[i], "grain");  // throws unless convex
     EXPECT_EQ(polygons.back().size(), s.grains[i].size()) << "collinear or repeated vertex";
-    EXPECT_NEAR(areaEquivalentDiameter(polygons.back().area()), s.sizes[i], 1e-9 * s.sizes[i]);
+    EXPECT_NEAR(sizeOf(s.grains[i], o.size), s.sizes[i], 1e-9 * s.sizes[i]);
     for (const Vec2& v : s.grains[i]) {
       EXPECT_GE(v.x(), 0);
       EXPECT_GE(v.y(), 0);
@@ -36,10 +44,11 @@ void expectValidSkeleton(const Skeleton& s, const SkeletonOptions& o) {
       EXPECT_LE(v.y(), o.height);
     }
   }
-  // Touching grains share a segment up to round-off: their intersection is a sliver at most.
+  // Touching grains share a segment up to round-off: their intersection is a sliver at most
+  // (up to 2e-13 of the smaller grains of a caliper grading).
   for (std::size_t i = 0; i < polygons.size(); ++i)
     for (std::size_t j = i + 1; j < polygons.size(); ++j)
-      EXPECT_LE(intersectionArea(polygons[i], polygons[j]), 1e-13 * polygons[i].area())
+      EXPECT_LE(intersectionArea(polygons[i], polygons[j]), 1e-12 * polygons[i].area())
           << i << " " << j;
 }
 
@@ -87,6 +96,46 @@ TEST(SkeletonGenerator, SpecimensMeetPorosityAndGradingTargets) {
     EXPECT_LT(s.cellAreaError, 1e-6);
     expectValidSkeleton(s, o);
   }
+}
+
+// The grading is met in the caliper measure (d50 within 5 %, cu within 10 %, mass = area);
+// a grain's largest caliper width exceeds its area-equivalent diameter (isodiametric
+// inequality: a plane set of diameter D has area at most pi D^2 / 4, equal only for a disk), so
+// for the same grading the grains are smaller and more numerous.
+TEST(SkeletonGenerator, CaliperSizeGradingIsMetInItsMeasure) {
+  for (const Specimen spec : {Specimen{"A", 2.7, 2.6}, Specimen{"B", 1.3, 3.0}}) {
+    const auto grading = GrainSizeDistribution::logNormal(53e-6, spec.cu);
+    const std::size_t byArea = generateSkeleton(grading, specimenBox(1)).grains.size();
+    for (const GrainSizeMeasure measure :
+         {GrainSizeMeasure::FeretMax, GrainSizeMeasure::FeretMin}) {
+      SkeletonOptions o = specimenBox(1);
+      o.size = measure;
+      const Skeleton s = generateSkeleton(grading, o);
+      SCOPED_TRACE(std::string(spec.name) +
+                   (measure == GrainSizeMeasure::FeretMax ? " max" : " min"));
+      EXPECT_NEAR(s.porosity, 0.21, 1e-9);
+      std::vector<Real> areas;
+      for (const auto& g : s.grains) areas.push_back(signedArea(g));
+      EXPECT_EQ(sizeAtMassPassing(s.sizes, areas, 0.5), s.d50);
+      EXPECT_NEAR(s.d50 / 53e-6, 1, 0.05);
+      EXPECT_NEAR(s.d60 / s.d10 / spec.cu, 1, 0.10);
+      EXPECT_LE(s.passes, 8);
+      expectValidSkeleton(s, o);
+      if (measure == GrainSizeMeasure::FeretMax) EXPECT_GT(s.grains.size(), byArea);
+    }
+  }
+}
+
+TEST(SkeletonGenerator, CaliperSizeSkeletonIsReproducible) {
+  const auto grading = GrainSizeDistribution::logNormal(53e-6, 2.7);
+  SkeletonOptions o = specimenBox(9);
+  o.size = GrainSizeMeasure::FeretMin;
+  const Skeleton a = generateSkeleton(grading, o), b = generateSkeleton(grading, o);
+  ASSERT_EQ(a.grains.size(), b.grains.size());
+  for (std::size_t i = 0; i < a.grains.size(); ++i) EXPECT_EQ(a.grains[i], b.grains[i]);
+  EXPECT_EQ(a.d50, b.d50);
+  o.seed = 10;
+  EXPECT_NE(generateSkeleton(grading, o).grains.front(), a.grains.front());
 }
 
 TEST(SkeletonGenerator, ContactCutGrainsTouchAlongCollinearSegments) {
@@ -178,6 +227,8 @@ TEST(SkeletonGenerator, BadOptionsNameTheField) {
   EXPECT_EQ(message(o).rfind("minEdge:", 0), 0u) << message(o);
   o = specimenBox(0), o.maxContacts = 0;
   EXPECT_EQ(message(o).rfind("maxContacts:", 0), 0u) << message(o);
+  o = specimenBox(0), o.size = static_cast<GrainSizeMeasure>(7);
+  EXPECT_EQ(message(o).rfind("size:", 0), 0u) << message(o);
   o = specimenBox(0), o.width = o.height = 0.1e-3;  // smaller than the largest grain allows
   EXPECT_EQ(message(o).rfind("width, height:", 0), 0u) << message(o);
 }
