@@ -619,12 +619,19 @@ void WaterModel::addForces(const Distribution& d, Real radius, CapillaryResult& 
         c.Execute(ClipperLib::ctIntersection, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
         IntPaths pieces;
         ClipperLib::OpenPathsFromPolyTree(tree, pieces);
-        const BoundaryWalk& walk = walks_[static_cast<std::size_t>(b)];
+        // Each piece as offsets along the edge from its start: parameters of points (which wrap
+        // to 0 at the last vertex) would turn a piece that ends there into the whole perimeter.
+        const Vec2 a = shape.vertex(e), edge = shape.vertex(e + 1) - a;
+        const Real len = edge.norm();
+        auto along = [&](const ClipperLib::IntPoint& p) {
+          return std::clamp((frame_->toReal(p) - shift - a).dot(edge) / len, Real(0), len);
+        };
+        const Real start = walks_[static_cast<std::size_t>(b)].atVertex(e);
         for (const auto& piece : pieces) {
           if (piece.size() < 2) continue;
-          const Real s0 = walk.atEdgePoint(e, frame_->toReal(piece.front()) - shift);
-          const Real s1 = walk.atEdgePoint(e, frame_->toReal(piece.back()) - shift);
-          wet[static_cast<std::size_t>(b)].emplace_back(std::min(s0, s1), std::abs(s1 - s0));
+          const Real t0 = along(piece.front()), t1 = along(piece.back());
+          wet[static_cast<std::size_t>(b)].emplace_back(start + std::min(t0, t1),
+                                                        std::abs(t1 - t0));
         }
       }
     }

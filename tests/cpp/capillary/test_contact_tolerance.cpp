@@ -2,7 +2,8 @@
 // test_contact_tolerance.cpp: two regular 36-gons face to face, a hair apart. Without a contact
 // tolerance the hair is a water film and the suction acts on the whole facing flat; with one,
 // they touch, the flat is solid, and the bridge force drops by exactly Sm L (L the flat's
-// length) to the pressed-contact value 2 Ts y0 / r - Sm L (doc/derivations.md §5a).
+// length) to the pressed-contact value 2 Ts y0 / r - Sm L (doc/derivations.md §5a). Faces that
+// touch stay dry in a filled pore too.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,6 +44,39 @@ TEST(ContactTolerance, AHairlineGapBelowItIsAContactNotAFilm) {
   const CapillaryResult film = CapillarySolver(facingFlats(R, wide), {}).solveRadius(r);
   const CapillaryResult apart = CapillarySolver(facingFlats(R, wide), touching).solveRadius(r);
   EXPECT_EQ(apart.bodies[0].force.x(), film.bodies[0].force.x());
+}
+
+TEST(ContactTolerance, FacesOnNeighboursAndWallsStayDryInAFilledPore) {
+  // Two rectangles in a closed box, touching each other and the walls along faces: grain 0 =
+  // [L, 2L] x [0, L] on the floor, grain 1 = [L, 3L] x [L, 2L] on it, against the right wall and
+  // under the lid. The two pores (left of both grains, right of grain 0) fill; the water wets
+  // each body's free faces and none of its touching ones. The free faces include each grain's
+  // last edge (back to vertex 0): a piece ending there must not wrap to the whole perimeter.
+  const Real L = 1e-5, W = 3 * L, H = 2 * L;
+  const std::vector<CapillaryBody> bodies = {
+      scene::polygonBody(scene::squareRing(L, 0, 2 * L, L), 0, "grain 0"),
+      scene::polygonBody(scene::squareRing(L, L, 3 * L, 2 * L), 0, "grain 1"),
+      scene::polygonBody(scene::squareRing(-L, -L, W + L, 0), 0, "floor", true),
+      scene::polygonBody(scene::squareRing(-L, 0, 0, H + L), 0, "left wall", true),
+      scene::polygonBody(scene::squareRing(W, 0, W + L, H + L), 0, "right wall", true),
+      scene::polygonBody(scene::squareRing(0, H, W, H + L), 0, "lid", true)};
+  // Free faces: grain 0 its sides; grain 1 its left side and the right half of its bottom;
+  // floor x in [0, L] and [2L, 3L]; left wall its whole inner face; right wall below grain 1;
+  // lid left of grain 1.
+  const Real freeLength[] = {2 * L, 2 * L, 2 * L, 2 * L, L, L};
+  CapillaryOptions touching;
+  touching.contactTolerance = 1e-6 * L;
+  const CapillarySolver solver(bodies, touching);
+  for (Real r : {0.6 * L, 3 * L}) {
+    const CapillaryResult res = solver.solveRadius(r);
+    EXPECT_LT(relErr(res.waterArea, W * H - 3 * L * L), 1e-9) << "r = " << r;  // pores filled
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const Real wet = res.bodies[b].wettedLength;
+      EXPECT_LE(wet, freeLength[b] + 1e-9 * res.bodies[b].perimeter)
+          << "body " << b << ", r = " << r;
+      EXPECT_GT(wet, (1 - 1e-7) * freeLength[b]) << "body " << b << ", r = " << r;
+    }
+  }
 }
 
 TEST(ContactTolerance, NegativeToleranceNamesTheField) {
