@@ -32,21 +32,30 @@ void closestVertexEdge(const ConvexPolygon& p, const BoundaryWalk& pw, const Con
   }
 }
 
+// A crossing of p's boundary with q's: the point, p's boundary parameter there, and whether
+// p's boundary enters q there walking anticlockwise.
+struct Crossing {
+  Vec2 point;
+  Real s;
+  bool entering;
+};
+
 // The crossings of p's boundary with q's boundary pushed out by `band` (each edge moved along
-// its outward normal, consecutive ones joined at their mitre), with p's boundary parameters.
-std::vector<std::pair<Vec2, Real>> bandCrossings(const ConvexPolygon& p, const BoundaryWalk& pw,
-                                                 const ConvexPolygon& q, Real band) {
+// its outward normal, consecutive ones joined at their mitre).
+std::vector<Crossing> bandCrossings(const ConvexPolygon& p, const BoundaryWalk& pw,
+                                    const ConvexPolygon& q, Real band) {
   std::vector<Vec2> pushed(q.size());
   for (std::size_t k = 0; k < q.size(); ++k) {
     const Vec2 a = q.normal((k + q.size() - 1) % q.size()), b = q.normal(k);
     pushed[k] = q.vertex(k) + band * (a + b) / (1 + a.dot(b));
   }
-  std::vector<std::pair<Vec2, Real>> out;
+  std::vector<Crossing> out;
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::size_t k = 0; k < pushed.size(); ++k)
       for (const Vec2& x : intersectSegments(p.vertex(i), p.vertex(i + 1), pushed[k],
                                              pushed[(k + 1) % pushed.size()], 0.0))
-        out.emplace_back(x, pw.atEdgePoint(i, x));
+        out.push_back(
+            {x, pw.atEdgePoint(i, x), (p.vertex(i + 1) - p.vertex(i)).dot(q.normal(k)) < 0});
   return out;
 }
 
@@ -60,11 +69,12 @@ std::vector<NeckPoint> bandNeck(const ConvexPolygon& first, const BoundaryWalk& 
   const auto onSecond = bandCrossings(second, secondWalk, first, band);
   if (onFirst.size() != 2 || onSecond.size() != 2) return {};
   std::vector<NeckPoint> out;
-  for (const auto& [x, s] : onFirst) {
-    const auto& y = (onSecond[0].first - x).squaredNorm() <= (onSecond[1].first - x).squaredNorm()
-                        ? onSecond[0]
-                        : onSecond[1];
-    out.push_back({x, y.first, s, y.second});
+  for (const Crossing& x : onFirst) {
+    const Crossing& y =
+        (onSecond[0].point - x.point).squaredNorm() <= (onSecond[1].point - x.point).squaredNorm()
+            ? onSecond[0]
+            : onSecond[1];
+    out.push_back({x.point, y.point, x.s, y.s, x.entering});
   }
   if ((out[0].onSecond - out[1].onSecond).squaredNorm() == 0) return {};
   return out;
@@ -91,8 +101,10 @@ PairNeck computeNeck(const ConvexPolygon& first, const BoundaryWalk& firstWalk,
         const bool seen =
             std::any_of(neck.points.begin(), neck.points.end(),
                         [&](const NeckPoint& p) { return (p.onFirst - x).norm() <= tol; });
+        const bool entering = (first.vertex(i + 1) - first.vertex(i)).dot(second.normal(j)) < 0;
         if (!seen)
-          neck.points.push_back({x, x, firstWalk.atEdgePoint(i, x), secondWalk.atEdgePoint(j, x)});
+          neck.points.push_back(
+              {x, x, firstWalk.atEdgePoint(i, x), secondWalk.atEdgePoint(j, x), entering});
       }
     }
   if (neck.points.size() >= 2) {
@@ -169,11 +181,22 @@ bool finish(Bridge& b) {
   if (!(b.area > 0)) return false;
   b.box = {b.chords[0], b.chords[0]};
   for (const Vec2& p : b.chords) b.box.include(p);
+  // An arc may bulge out of the chord polygon (across the neck of a half closed across a gap):
+  // the box takes its extreme points too, so that every pore its polygon reaches finds it.
+  for (const Meniscus& m : b.menisci)
+    for (int k = 0; k < 4; ++k) {
+      const Real angle = 0.5 * kPi * k;
+      if (wrapTwoPi(m.startAngle - angle) < m.sweep)
+        b.box.include(m.centre + m.radius * unitAt(angle));
+    }
   return true;
 }
 
 // The neck point reached first walking anticlockwise along F from F's contact; walking
-// clockwise along S from S's contact must reach the same one. Returns its index and distances.
+// clockwise along S from S's contact must reach the same one, and the contact must open there
+// (else the meniscus sits at the far end of the contact, as in the corner where two touching
+// faces end together, and the walk to the neck would run along the contact). Returns its index
+// and distances.
 std::optional<std::size_t> nearestNeckPoint(const Meniscus& m, const BoundaryWalk& fw,
                                             const BoundaryWalk& sw, const PairNeck& neck, Real& dF,
                                             Real& dS) {
@@ -185,7 +208,7 @@ std::optional<std::size_t> nearestNeckPoint(const Meniscus& m, const BoundaryWal
     if (f < dF) dF = f, pickF = k;
     if (s < dS) dS = s, pickS = k;
   }
-  if (pickF != pickS) return std::nullopt;
+  if (pickF != pickS || !neck.points[pickF].opensOnFirst) return std::nullopt;
   return pickF;
 }
 

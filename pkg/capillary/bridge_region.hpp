@@ -21,6 +21,10 @@ namespace capnmm {
 struct NeckPoint {
   Vec2 onFirst{0, 0}, onSecond{0, 0};
   Real sFirst = 0, sSecond = 0;
+  /// Where the bodies touch or overlap: true if the contact begins here walking anticlockwise
+  /// along first (and ends here anticlockwise along second), false where it ends. A half
+  /// bridge with first as its meniscus's first body closes only at a neck point that opens.
+  bool opensOnFirst = true;
 };
 
 /// The neck of a pair: two boundary crossings if the bodies overlap, else the closest points.

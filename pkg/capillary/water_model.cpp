@@ -13,7 +13,11 @@ bool wettable(const CapillaryBody& b) { return b.contactAngle < kPi; }
 
 PairNeck swapped(const PairNeck& n) {
   PairNeck s = n;
-  for (auto& p : s.points) std::swap(p.onFirst, p.onSecond), std::swap(p.sFirst, p.sSecond);
+  for (auto& p : s.points) {
+    std::swap(p.onFirst, p.onSecond), std::swap(p.sFirst, p.sSecond);
+    // Where the contact opens along one body it closes along the other.
+    if (n.overlapping) p.opensOnFirst = !p.opensOnFirst;
+  }
   return s;
 }
 

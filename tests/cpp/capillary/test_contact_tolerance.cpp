@@ -46,20 +46,25 @@ TEST(ContactTolerance, AHairlineGapBelowItIsAContactNotAFilm) {
   EXPECT_EQ(apart.bodies[0].force.x(), film.bodies[0].force.x());
 }
 
+// Two rectangles in a closed box [0, 3L] x [0, 2L], touching each other and the walls along
+// faces: grain 0 = [L, 2L] x [0, L] on the floor, grain 1 = [L, 3L] x [L, 2L] on it, against the
+// right wall and under the lid.
+std::vector<CapillaryBody> twoGrainsInABox(Real L) {
+  const Real W = 3 * L, H = 2 * L;
+  return {scene::polygonBody(scene::squareRing(L, 0, 2 * L, L), 0, "grain 0"),
+          scene::polygonBody(scene::squareRing(L, L, 3 * L, 2 * L), 0, "grain 1"),
+          scene::polygonBody(scene::squareRing(-L, -L, W + L, 0), 0, "floor", true),
+          scene::polygonBody(scene::squareRing(-L, 0, 0, H + L), 0, "left wall", true),
+          scene::polygonBody(scene::squareRing(W, 0, W + L, H + L), 0, "right wall", true),
+          scene::polygonBody(scene::squareRing(0, H, W, H + L), 0, "lid", true)};
+}
+
 TEST(ContactTolerance, FacesOnNeighboursAndWallsStayDryInAFilledPore) {
-  // Two rectangles in a closed box, touching each other and the walls along faces: grain 0 =
-  // [L, 2L] x [0, L] on the floor, grain 1 = [L, 3L] x [L, 2L] on it, against the right wall and
-  // under the lid. The two pores (left of both grains, right of grain 0) fill; the water wets
+  // twoGrainsInABox: the two pores (left of both grains, right of grain 0) fill; the water wets
   // each body's free faces and none of its touching ones. The free faces include each grain's
   // last edge (back to vertex 0): a piece ending there must not wrap to the whole perimeter.
   const Real L = 1e-5, W = 3 * L, H = 2 * L;
-  const std::vector<CapillaryBody> bodies = {
-      scene::polygonBody(scene::squareRing(L, 0, 2 * L, L), 0, "grain 0"),
-      scene::polygonBody(scene::squareRing(L, L, 3 * L, 2 * L), 0, "grain 1"),
-      scene::polygonBody(scene::squareRing(-L, -L, W + L, 0), 0, "floor", true),
-      scene::polygonBody(scene::squareRing(-L, 0, 0, H + L), 0, "left wall", true),
-      scene::polygonBody(scene::squareRing(W, 0, W + L, H + L), 0, "right wall", true),
-      scene::polygonBody(scene::squareRing(0, H, W, H + L), 0, "lid", true)};
+  const std::vector<CapillaryBody> bodies = twoGrainsInABox(L);
   // Free faces: grain 0 its sides; grain 1 its left side and the right half of its bottom;
   // floor x in [0, L] and [2L, 3L]; left wall its whole inner face; right wall below grain 1;
   // lid left of grain 1.
@@ -76,6 +81,30 @@ TEST(ContactTolerance, FacesOnNeighboursAndWallsStayDryInAFilledPore) {
           << "body " << b << ", r = " << r;
       EXPECT_GT(wet, (1 - 1e-7) * freeLength[b]) << "body " << b << ", r = " << r;
     }
+  }
+}
+
+TEST(ContactTolerance, BridgesWetNoFaceThroughAContactAtAnyRadius) {
+  // twoGrainsInABox from small bridges to filled pores. Where two touching faces end together at a
+  // third body (grain 1's top on the lid, at the right wall), a zero-size meniscus sits in that
+  // corner, at the far end of the contact: its half bridge must not close at the neck across the
+  // contact and wet it (grain 1 and the lid were wet 4 L and 5 L at r = L). Across the gap between
+  // the left wall and grain 1, a meniscus from the corner where grains 0 and 1 meet bulges over its
+  // neck into the pore above: the bridge's box must hold the bulge, else that pore, filling, counts
+  // it again (water 3.0007 L^2 in a 3 L^2 pore at r = 0.9 L).
+  const Real L = 1e-5, W = 3 * L, H = 2 * L;
+  const std::vector<CapillaryBody> bodies = twoGrainsInABox(L);
+  const Real freeLength[] = {2 * L, 2 * L, 2 * L, 2 * L, L, L};
+  const Real poreArea = W * H - 3 * L * L;
+  CapillaryOptions touching;
+  touching.contactTolerance = 1e-6 * L;
+  const CapillarySolver solver(bodies, touching);
+  for (Real r : {0.3 * L, 0.6 * L, 0.9 * L, 0.95 * L, L, 1.5 * L, 3 * L}) {
+    const CapillaryResult res = solver.solveRadius(r);
+    EXPECT_LE(res.waterArea, poreArea * (1 + 1e-9)) << "r = " << r / L << " L";
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+      EXPECT_LE(res.bodies[b].wettedLength, freeLength[b] + 1e-9 * res.bodies[b].perimeter)
+          << "body " << b << ", r = " << r / L << " L";
   }
 }
 
