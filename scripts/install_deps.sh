@@ -12,6 +12,7 @@ PACKAGES=(
   pybind11-dev python3-dev        # pybind11: the Python module _capnmm
   libgtest-dev python3-pytest     # GoogleTest and pytest: tests
   python3-numpy python3-matplotlib  # scripts and plots
+  yade                            # YADE 2023.02a (/usr/bin/yade is its yade-double build): tests/python/test_yade_host.py runs capnmm inside real YADE
 )
 
 SUDO=""
