@@ -139,17 +139,18 @@ class Compression:
             O.run(CHUNK)
             settlement = 0.0 if s["y0"] is None else s["y0"] - self.plate.position[1]
             h = s["history"]
-            for key, value in (("step", O.iter), ("time", O.time), ("pressure", -force / self.width),
-                               ("settlement", settlement), ("unbalanced", O.unbalancedForce)):
+            for key, value in (("step", O.iter), ("time", O.time),
+                               ("pressure", -force / self.width), ("settlement", settlement),
+                               ("unbalanced", O.unbalancedForce)):
                 h[key].append(value)
             self._advance_stage()
             now = time.monotonic()
             rate = (O.iter - start_iter) / max(now - start, 1e-9)
-            water = (f", Sm {self.capillary.suction / 1e3:.2f} kPa Sr {self.capillary.saturation:.3f}"
-                     if self.capillary else "")
-            log(f"  {label}: step {O.iter} t {O.time:.3e} s, {s['stage']}, p {h['pressure'][-1] / 1e3:.0f} kPa, "
-                f"settlement {settlement:.4e} m, unbalanced {O.unbalancedForce:.3g}{water}, "
-                f"ETA <= {self._eta(rate):.0f} s")
+            cap = self.capillary
+            water = f", Sm {cap.suction / 1e3:.2f} kPa Sr {cap.saturation:.3f}" if cap else ""
+            log(f"  {label}: step {O.iter} t {O.time:.3e} s, {s['stage']}, "
+                f"p {h['pressure'][-1] / 1e3:.0f} kPa, settlement {settlement:.4e} m, "
+                f"unbalanced {O.unbalancedForce:.3g}{water}, ETA <= {self._eta(rate):.0f} s")
             if now - last_save > every and s["stage"] != "done":
                 s["wall"] += now - last_save
                 self._save(checkpoint, sidecar)

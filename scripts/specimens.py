@@ -167,7 +167,8 @@ def swcc(capnmm, label, grains, walls, width, top, targets, pictures, log):
                            ("matched", res.areaMatched)):
             rows[key].append(value)
         elapsed = time.monotonic() - start
-        log(f"  {label}: Sr {res.saturation:.3f} (target {sr:.3f}), Sm {res.suction / 1e3:8.2f} kPa, "
+        log(f"  {label}: Sr {res.saturation:.3f} (target {sr:.3f}), "
+            f"Sm {res.suction / 1e3:8.2f} kPa, "
             f"N {res.nMenisci:4d}, chi {res.chi:.3f}; point {k + 1}/{len(targets)}, "
             f"ETA {elapsed / (k + 1) * (len(targets) - k - 1):.0f} s")
         if sr in pictures:
@@ -237,8 +238,8 @@ def specimen(capnmm, name, cu, args, store, log):
     runs = {}
     for state, suction in (("dry", None), ("wet", wet["suction"])):
         def compress():
-            log(f"specimens: {name} {state}: compression to {PRESSURE / 1e3:.0f} kPa"
-                + (f" at Sm {suction / 1e3:.2f} kPa (Sr {wet['saturation']:.3f})" if suction else ""))
+            held = f" at Sm {suction / 1e3:.2f} kPa (Sr {wet['saturation']:.3f})" if suction else ""
+            log(f"specimens: {name} {state}: compression to {PRESSURE / 1e3:.0f} kPa{held}")
             test = Compression(polygons, width, height, spacing, GRAIN_ANGLE, WALL_ANGLE, suction,
                                CONTACT_TOLERANCE, args.quick)
             result = test.run(f"{name} {state}", store / f"{name}_{state}", args.checkpoint_every,
