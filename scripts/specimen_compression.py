@@ -47,12 +47,12 @@ class Compression:
 
     def __init__(self, polygons, width, height, spacing, grain_angle, wall_angle, suction,
                  contact_tolerance, quick):
-        import capnmm
         from capnmm import (O, AabbCollider, CapillaryEngine, ForceResetter, Grain, GrainMat,
                             Ig2_Polygon_Polygon_VertexEdgeGeom, InteractionLoop,
                             Ip2_GrainMat_GrainMat_ContactPhys,
-                            Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty, NmmIntegrator)
-        self.capnmm, self.O = capnmm, O
+                            Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty, NmmIntegrator,
+                            rectangle)
+        self.O = O
         self.width, self.height = width, height
         self.schedule = SCHEDULE["quick" if quick else "full"]
         O.reset()
@@ -61,10 +61,10 @@ class Compression:
                        for v in polygons]
         O.bodies.append(self.grains)
         parts = box_parts(width, height)
-        self.walls = [capnmm.rectangle(*parts[k], contactAngle=wall_angle, wall=True,
-                                       material=box_mat) for k in ("bottom", "left", "right")]
-        self.plate = capnmm.rectangle(*parts["plate"], contactAngle=wall_angle, wall=True,
-                                      material=box_mat, blockedDOFs="xZ")
+        self.walls = [rectangle(*parts[k], contactAngle=wall_angle, wall=True, material=box_mat)
+                      for k in ("bottom", "left", "right")]
+        self.plate = rectangle(*parts["plate"], contactAngle=wall_angle, wall=True,
+                               material=box_mat, blockedDOFs="xZ")
         O.bodies.append(self.walls + [self.plate])
         self.plate_rest = self.plate.position[1]      # centre of the plate resting at `height`
         engines = [ForceResetter(), AabbCollider(),
