@@ -7,8 +7,6 @@ import math
 import pathlib
 import time
 
-import numpy as np
-
 from script_support import atomic_write
 
 BOX = (0.9e-3, 0.8e-3)            # outer size of the sample box [m]
@@ -51,7 +49,7 @@ class Compression:
                             Ig2_Polygon_Polygon_VertexEdgeGeom, InteractionLoop,
                             Ip2_GrainMat_GrainMat_ContactPhys,
                             Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty, NmmIntegrator,
-                            rectangle)
+                            Polygon, rectangle)
         self.O = O
         self.width, self.height = width, height
         self.schedule = SCHEDULE["quick" if quick else "full"]
@@ -73,11 +71,10 @@ class Compression:
                                    [Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty()])]
         self.capillary = None
         if suction:
-            pore = width * height - sum(polygon_area(v) for v in polygons)
+            pore = pore_area(width, height, [Polygon(v) for v in polygons])
             self.capillary = CapillaryEngine(
                 suction=suction, poreArea=pore, updatePeriod=WATER_PERIOD,
-                domain=[(0, 0), (width, 0), (width, height), (0, height)],
-                contactTolerance=contact_tolerance)
+                domain=specimen_domain(width, height), contactTolerance=contact_tolerance)
             engines.append(self.capillary)
         engines.append(NmmIntegrator(damping=DAMPING))
         O.engines = engines
@@ -185,10 +182,14 @@ class Compression:
         return out
 
 
-def polygon_area(vertices):
-    """Area of an (N, 2) vertex list [m^2] (shoelace formula)."""
-    v = np.asarray(vertices, dtype=float)
-    return 0.5 * abs(np.dot(v[:, 0], np.roll(v[:, 1], -1)) - np.dot(np.roll(v[:, 0], -1), v[:, 1]))
+def specimen_domain(width, top):
+    """The specimen rectangle [0, width] x [0, top], the capillary solver's domain."""
+    return [(0, 0), (width, 0), (width, top), (0, top)]
+
+
+def pore_area(width, top, grains):
+    """Void area of the specimen rectangle around `grains` (bodies with .area) [m^2]."""
+    return width * top - sum(g.area for g in grains)
 
 
 def clear_checkpoints(checkpoint):

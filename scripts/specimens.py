@@ -65,7 +65,8 @@ import time
 import numpy as np
 
 from script_support import REPO, atomic_write, import_capnmm, save_png
-from specimen_compression import PRESSURE, Compression, box_parts, clear_checkpoints
+from specimen_compression import (PRESSURE, Compression, box_parts, clear_checkpoints,
+                                  pore_area, specimen_domain)
 
 POROSITY, D50, TS = 0.21, 0.053e-3, 0.07275
 SPECIMENS = {"A": 2.7, "B": 1.3}               # d60/d10
@@ -151,8 +152,7 @@ def draw_water(result, grains, walls, path, title):
 def swcc(capnmm, label, grains, walls, width, top, targets, pictures, log):
     """Volume-controlled sweep over the target saturations of the specimen [0, width] x [0, top]
     (warm-started from the last radius); returns the swcc dict. pictures: {Sr: png path}."""
-    pore = width * top - sum(g.area for g in grains)
-    domain = [(0, 0), (width, 0), (width, top), (0, top)]
+    pore, domain = pore_area(width, top, grains), specimen_domain(width, top)
     rows = {k: [] for k in ("saturation", "suction", "radius", "n_menisci", "chi",
                             "suction_stress", "matched")}
     guess, start = None, time.monotonic()
@@ -209,10 +209,10 @@ def cached(store, key, compute):
 
 def wet_suction(capnmm, grains, walls, width, height):
     """The suction at which the uncompressed specimen holds SR_WET of its pores [Pa]."""
-    pore = width * height - sum(g.area for g in grains)
+    pore = pore_area(width, height, grains)
     res = capnmm.solve_capillary(grains + walls, water_area=SR_WET * pore, surface_tension=TS,
-                                 domain=[(0, 0), (width, 0), (width, height), (0, height)],
-                                 pore_area=pore, contact_tolerance=CONTACT_TOLERANCE)
+                                 domain=specimen_domain(width, height), pore_area=pore,
+                                 contact_tolerance=CONTACT_TOLERANCE)
     return dict(suction=res.suction, saturation=res.saturation)
 
 
