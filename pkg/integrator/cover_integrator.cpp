@@ -6,6 +6,7 @@
 #include "core/errors.hpp"
 #include "cover/cover_assembly.hpp"
 #include "integrator/corotational_element.hpp"
+#include "integrator/rigid_mode_damping.hpp"
 
 namespace capnmm {
 
@@ -45,8 +46,19 @@ void CoverIntegrator::halfKick(GrainState& s, bool first) const {
   // The damping work over a half step is d . (dt/2) v(n+1/2) (trapezoidal over the step).
   const Real h = 0.5 * dt_, alpha = damping_.localDamping, c = damping_.viscousDamping;
   Real work = 0;
-  for (Eigen::Index i = 0; i < s.v.size(); ++i)
-    if (s.mass[i] > 0) work += dampedHalfKick(s.v[i], s.mass[i], s.force[i], h, alpha, c, first);
+  if (damping_.rigidModes && alpha > 0) {
+    std::vector<Vec2> positions(cover_.patches().size());
+    for (std::size_t p = 0; p < positions.size(); ++p)
+      positions[p] = cover_.patches()[p].position + Vec2(s.u[static_cast<Eigen::Index>(2 * p)],
+                                                         s.u[static_cast<Eigen::Index>(2 * p + 1)]);
+    const Eigen::VectorXd damped = rigidModeDampedForce(s.force, s.v, s.mass, positions, alpha);
+    for (Eigen::Index i = 0; i < s.v.size(); ++i)
+      if (s.mass[i] > 0)
+        work += halfKickWithDampedForce(s.v[i], s.mass[i], s.force[i], damped[i], h, c, first);
+  } else {
+    for (Eigen::Index i = 0; i < s.v.size(); ++i)
+      if (s.mass[i] > 0) work += dampedHalfKick(s.v[i], s.mass[i], s.force[i], h, alpha, c, first);
+  }
   s.dampingDissipation -= work;
 }
 

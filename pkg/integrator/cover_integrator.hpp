@@ -9,7 +9,8 @@
 //   u(n+1)   = u(n) + dt v(n+1/2)
 //   f(n+1)   = f_ext - f_int(u(n+1))
 //   v(n+1)   = (v(n+1/2) + dt/2 f~(n+1) / m) / (1 + c dt/2)
-// f~ = f (1 - alpha sign(f v)) per DOF (Cundall, with the velocity being updated), c the
+// f~ = f (1 - alpha sign(f v)) per DOF (Cundall, with the velocity being updated; or, with
+// damping.rigidModes, rigid modes and deformation damped apart: rigid_mode_damping.hpp), c the
 // mass-proportional viscous damping (the force -c m v, central in time: explicit in the first
 // half, implicit in the second half). The work of the damping forces is added to
 // state.dampingDissipation.

@@ -310,7 +310,10 @@ void bindEngines(py::module_& m) {
           [](NmmIntegrator& e, Real a) { e.damping.localDamping = a; })
       .def_property(
           "viscousDamping", [](const NmmIntegrator& e) { return e.damping.viscousDamping; },
-          [](NmmIntegrator& e, Real c) { e.damping.viscousDamping = c; });
+          [](NmmIntegrator& e, Real c) { e.damping.viscousDamping = c; })
+      .def_property(
+          "rigidModeDamping", [](const NmmIntegrator& e) { return e.damping.rigidModes; },
+          [](NmmIntegrator& e, bool on) { e.damping.rigidModes = on; });
   py::class_<CallbackEngine, PeriodicEngine, std::shared_ptr<CallbackEngine>>(m, "CallbackEngine")
       .def(py::init<>())
       .def("setCommand", [](CallbackEngine& e, py::object f) {

@@ -15,7 +15,8 @@ void NmmIntegrator::action(Scene& scene) {
   const auto& bodies = scene.bodies();
   if (slots_.size() != bodies.size() || slotsDt_ != dt ||
       slotsDamping_.localDamping != damping.localDamping ||
-      slotsDamping_.viscousDamping != damping.viscousDamping) {
+      slotsDamping_.viscousDamping != damping.viscousDamping ||
+      slotsDamping_.rigidModes != damping.rigidModes) {
     slots_.resize(bodies.size());
     for (Slot& s : slots_) s.body = nullptr;
     slotsDt_ = dt;

@@ -26,7 +26,8 @@ class NmmIntegrator : public Engine {
   void action(Scene& scene) override;
   std::string className() const override { return "NmmIntegrator"; }
 
-  /// Cundall local damping (on patch DOFs and rigid DOFs) and mass-proportional viscous damping.
+  /// Cundall local damping (on patch DOFs, or rigid modes + deformation, and rigid DOFs) and
+  /// mass-proportional viscous damping.
   DampingParameters damping;
 
  private:

@@ -185,17 +185,22 @@ def InteractionLoop(geoms=None, physs=None, laws=None, **kw):
     return _configured(loop, "InteractionLoop", kw)
 
 
-def NmmIntegrator(damping=0.0, viscousDamping=0.0, **kw):
+def NmmIntegrator(damping=0.0, viscousDamping=0.0, rigidModeDamping=False, **kw):
     """Explicit integration of grains and rigid bodies; damping = Cundall local damping in
-    [0, 1), viscousDamping [1/s] >= 0 (mass proportional)."""
+    [0, 1), viscousDamping [1/s] >= 0 (mass proportional). rigidModeDamping=True applies
+    Cundall's damping to each grain's rigid-body modes as a whole and to its deformation per
+    DOF, so that vibrating patches put no net damping force on a drifting grain (quasi-static
+    runs); False damps every patch DOF on its own."""
     d = _checks.number("damping", damping)
     if not 0 <= d < 1:
         raise ValueError(f"damping: must be in [0, 1) (got {damping!r})")
     c = _checks.number("viscousDamping", viscousDamping)
     if c < 0:
         raise ValueError(f"viscousDamping: must be >= 0 (got {viscousDamping!r})")
+    if not isinstance(rigidModeDamping, bool):
+        raise ValueError(f"rigidModeDamping: must be True or False (got {rigidModeDamping!r})")
     e = _capnmm.NmmIntegrator()
-    e.damping, e.viscousDamping = d, c
+    e.damping, e.viscousDamping, e.rigidModeDamping = d, c, rigidModeDamping
     return _configured(e, "NmmIntegrator", kw)
 
 

@@ -32,15 +32,16 @@ def square(x0, y0, side=A):
     return [(x0, y0), (x0 + side, y0), (x0 + side, y0 + side), (x0, y0 + side)]
 
 
-def engines(damping=0.3, extra=()):
+def engines(damping=0.3, extra=(), rigidModeDamping=False):
     return [ForceResetter(), AabbCollider(),
             InteractionLoop([Ig2_Polygon_Polygon_VertexEdgeGeom(reach=0.02 * A)],
                             [Ip2_GrainMat_GrainMat_ContactPhys()],
                             [Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty()]),
-            NmmIntegrator(damping=damping), *extra]
+            NmmIntegrator(damping=damping, rigidModeDamping=rigidModeDamping), *extra]
 
 
-def test_two_grain_column_settles_with_the_floor_carrying_the_weight():
+@pytest.mark.parametrize("rigid_modes", [False, True])
+def test_two_grain_column_settles_with_the_floor_carrying_the_weight(rigid_modes):
     floor = rectangle((-A, -A), (3 * A, 0), wall=True, material=WALL)
     O.bodies.append(floor)
     grains = [Grain(square(0.5 * A, 1e-6), material=MAT, spacing=A / 3),
@@ -48,7 +49,8 @@ def test_two_grain_column_settles_with_the_floor_carrying_the_weight():
     O.bodies.append(grains)
     O.gravity = (0, -G)
     O.engines = engines(extra=[PyRunner(
-        command=lambda: plot.addData(i=O.iter, unbalanced=O.unbalancedForce), iterPeriod=1000)])
+        command=lambda: plot.addData(i=O.iter, unbalanced=O.unbalancedForce), iterPeriod=1000)],
+        rigidModeDamping=rigid_modes)
     while O.iter < 300000 and not (O.iter > 5000 and O.unbalancedForce < 1e-4):
         O.run(1000)
     weight = sum(g.mass for g in grains) * G
@@ -165,6 +167,7 @@ def test_plot_table_is_written_atomically_with_empty_fields(tmp_path):
     (lambda: Polygon(square(0, 0), blockedDOFs="xq"), "blockedDOFs"),
     (lambda: NmmIntegrator(damping=1.0), "damping"),
     (lambda: NmmIntegrator(dampng=0.1), "dampng"),
+    (lambda: NmmIntegrator(rigidModeDamping=1), "rigidModeDamping"),
     (lambda: PyRunner(command=3), "command"),
     (lambda: PyRunner(command="pass", iterPeriod=-1), "iterPeriod"),
     (lambda: VtkRecorder(fileName="/nonexistent-folder/x-"), "fileName"),
