@@ -15,14 +15,15 @@ PRESSURE = 300e3                   # on the loading plate [Pa]
 GRAVITY = 9.81
 GRAIN_MAT = dict(young=10e9, poisson=0.3, density=2650, frictionAngle=math.radians(25))
 BOX_MAT = dict(young=200e9, poisson=0.3, density=9000, frictionAngle=0.0)   # Table 2
-DAMPING = 0.2                      # Cundall's local damping
-STEP_SCALE = 3                     # time step / critical step, by selective density scaling
-TOLERANCE = 1e-3                   # unbalanced force at equilibrium
+DAMPING = 0.5                      # Cundall's local damping, rigid modes apart (doc/study.md)
+STEP_SCALE = 100                   # time step / critical step, by selective density scaling
+TOLERANCE = 1e-4                   # unbalanced force at equilibrium ...
+CALM_CHECKS = 3                    # ... at this many checks in a row
 CHUNK = 2000                       # steps between progress lines and checks
 WATER_PERIOD = 500                 # steps between water updates (CHUNK is a multiple)
 # Steps: (settle min, settle max, load ramp, hold min, hold max).
 SCHEDULE = {"full": (10_000, 100_000, 40_000, 10_000, 2_000_000),
-            "quick": (4_000, 20_000, 10_000, 4_000, 40_000)}
+            "quick": (4_000, 20_000, 10_000, 4_000, 600_000)}
 
 
 def box_parts(width, height):
@@ -76,7 +77,7 @@ class Compression:
                 suction=suction, poreArea=pore, updatePeriod=WATER_PERIOD,
                 domain=specimen_domain(width, height), contactTolerance=contact_tolerance)
             engines.append(self.capillary)
-        engines.append(NmmIntegrator(damping=DAMPING))
+        engines.append(NmmIntegrator(damping=DAMPING, rigidModeDamping=True))
         O.engines = engines
         O.gravity = (0, -GRAVITY)
         self.critical_step = O.criticalTimeStep()
@@ -94,14 +95,17 @@ class Compression:
         return PRESSURE * min(1.0, (self.O.iter + CHUNK - s["ramp_start"]) / ramp)
 
     def _advance_stage(self):
-        """Moves settle -> ramp -> hold -> done when the stage's condition is met."""
+        """Moves settle -> ramp -> hold -> done when the stage's condition is met; calm: the
+        unbalanced force below TOLERANCE at CALM_CHECKS checks in a row within the stage."""
         settle_min, settle_max, ramp, hold_min, hold_max = self.schedule
-        s, it, calm = self.state, self.O.iter, self.O.unbalancedForce < TOLERANCE
+        s, it = self.state, self.O.iter
+        s["calm"] = s.get("calm", 0) + 1 if self.O.unbalancedForce < TOLERANCE else 0
+        calm = s["calm"] >= CALM_CHECKS
         if s["stage"] == "settle" and it >= settle_min and (calm or it >= settle_max):
             s.update(stage="ramp", y0=self.plate.position[1], ramp_start=it,
-                     settled=bool(calm))
+                     settled=bool(calm), calm=0)
         elif s["stage"] == "ramp" and it - s["ramp_start"] >= ramp:
-            s.update(stage="hold", hold_start=it)
+            s.update(stage="hold", hold_start=it, calm=0)
         elif s["stage"] == "hold" and it - s["hold_start"] >= hold_min and (
                 calm or it - s["hold_start"] >= hold_max):
             s.update(stage="done", equilibrium=bool(calm))
@@ -173,6 +177,7 @@ class Compression:
         out = dict(settlement=s["history"]["settlement"][-1], history=s["history"],
                    plate_load=PRESSURE * self.width, weight=weight,
                    floor_reaction=float(self.walls[0].force[1]),
+                   plate_velocity=float(self.plate.velocity[1]),
                    settled=s["settled"], equilibrium=s["equilibrium"], steps=self.O.iter,
                    dt=self.O.dt, critical_step=self.critical_step, wall_seconds=s["wall"],
                    polygons=[g.vertices.tolist() for g in self.grains],
