@@ -28,9 +28,10 @@ Description
    (capnmm.pack.generate with its constants; specimen_compression.Compression, density
    scaling included).
 2. YADE: a fixed Box for the bottom plate and each side wall, a Box for the loading plate free
-   along y (mass = its capnmm mass per metre times t; if capnmm scaled the plate's inertia,
-   State.densityScaling = 1 / its massScale with NewtonIntegrator.densityScaling on, so its
-   inertia is scaled and its weight is not, as in capnmm); O.engines = ForceResetter,
+   along y (mass = its capnmm inertia per metre times t: if capnmm scaled the plate's inertia,
+   State.mass is scaled too, since Debian's YADE 2023.02a NewtonIntegrator has no density
+   scaling, and ForceEngine gives the extra weight back, so the plate's weight is its true one,
+   as in capnmm); O.engines = ForceResetter,
    ForceEngine (the plate's load), the coupling PyRunner, NewtonIntegrator(gravity,
    damping = specimen_compression.DAMPING).
 3. capnmm.yade.CoSimulation(damping=DAMPING) couples the four Boxes to Compression's capnmm
@@ -67,16 +68,17 @@ class YadeDriven:
     ForceEngine and runs YADE n steps (the coupling steps capnmm once each); the clock and the
     unbalanced force are capnmm's."""
 
-    def __init__(self, scene, cosim, force_engine, plate, loop):
-        # loop: CoSimulation.run (an O.step loop, no PyRunner) instead of O.run
+    def __init__(self, scene, cosim, force_engine, plate, loop, lift):
+        # loop: CoSimulation.run (an O.step loop, no PyRunner) instead of O.run; lift: the
+        # upward force that takes the scaled inertia's extra weight off YADE's plate [N]
         self.scene, self.cosim, self.force_engine, self.plate = scene, cosim, force_engine, plate
-        self.loop = loop
+        self.loop, self.lift = loop, lift
 
     def run(self, n):
         from yade import O
         fx, fy = self.plate.appliedForce
         t = self.cosim.thickness
-        self.force_engine.force = (t * fx, t * fy, 0)
+        self.force_engine.force = (t * fx, t * fy + self.lift, 0)
         if self.loop:
             self.cosim.run(n)
         else:
@@ -132,9 +134,8 @@ def coupled(test, thickness, yade_damping, log):
     if not math.isclose(state.mass, test.plate.mass * thickness, rel_tol=1e-9):
         raise RuntimeError(f"plate mass: YADE {state.mass} kg, capnmm {test.plate.mass} kg/m")
     newton = NewtonIntegrator(gravity=(0, -GRAVITY, 0), damping=DAMPING)
-    if test.plate.massScale > 1:
-        state.densityScaling = 1 / test.plate.massScale
-        newton.densityScaling = True
+    state.mass *= test.plate.massScale          # capnmm's inertia; its extra weight lifted off
+    lift = (state.mass - test.plate.mass * thickness) * GRAVITY
     load = ForceEngine(ids=[plate], force=(0, 0, 0))
     O.engines = [ForceResetter(), load, newton]
     cosim = capnmm.yade.CoSimulation(list(zip(ids + [plate], test.walls + [test.plate])),
@@ -142,7 +143,7 @@ def coupled(test, thickness, yade_damping, log):
                                      damping=0.0 if yade_damping else DAMPING)
     log(f"  coupled: dt {O.dt:.4g} s (capnmm {test.O.dt:.4g} s), coupled critical step "
         f"{cosim.criticalTimeStep:.4g} s, plate massScale {test.plate.massScale:.4g}")
-    return YadeDriven(test.O, cosim, load, test.plate, yade_damping)
+    return YadeDriven(test.O, cosim, load, test.plate, yade_damping, lift)
 
 
 def run_one(capnmm, name, args, log):
@@ -156,7 +157,9 @@ def run_one(capnmm, name, args, log):
         out["standalone"] = dict(settlement=r["settlement"], steps=r["steps"],
                                  history=r["history"]["settlement"],
                                  wall_seconds=time.monotonic() - start,
-                                 floor_reaction=r["floor_reaction"], dt=r["dt"])
+                                 floor_reaction=r["floor_reaction"], dt=r["dt"],
+                                 equilibrium=r["equilibrium"], plate_load=r["plate_load"],
+                                 weight=r["weight"])
     test = compression(polygons, width, height, args.quick)
     test.O = coupled(test, args.thickness, args.yade_damping, log)
     start = time.monotonic()
@@ -167,7 +170,7 @@ def run_one(capnmm, name, args, log):
                        wall_seconds=time.monotonic() - start, dt=r["dt"],
                        floor_force=list(O.forces.f(0)), floor_reaction=r["floor_reaction"],
                        thickness=args.thickness,
-                       yade_damping=args.yade_damping,
+                       yade_damping=args.yade_damping, equilibrium=r["equilibrium"],
                        plate_load=r["plate_load"], weight=r["weight"])
     if args.standalone:
         out["ratio"] = out["yade"]["settlement"] / out["standalone"]["settlement"]

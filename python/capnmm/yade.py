@@ -192,8 +192,9 @@ class CoSimulation:
     the PyRunner adds to O.forces, the bodies made undamped in YADE (State.isDamped = False):
     the same dynamics as the standalone capnmm run with NmmIntegrator(damping=alpha). The
     shared step is capnmm's O.dt (fix it first, e.g. with densityScaling); it must not exceed
-    criticalTimeStep, capnmm's critical step with the free YADE bodies' inertia (mass / t,
-    over YADE's State.densityScaling when NewtonIntegrator's densityScaling is on); YADE's
+    criticalTimeStep, capnmm's critical step with the free YADE bodies' inertia (mass / t:
+    Debian's YADE 2023.02a NewtonIntegrator has no density scaling, and setting its
+    `densityScaling` is silently ignored, so a scaled wall needs a larger State.mass); YADE's
     O.dt is set to it. A later change of YADE's O.dt above it, or
     any active YADE TimeStepper (GlobalStiffnessTimeStepper), raises. The hook is `runner`,
     inserted before NewtonIntegrator; reassigning O.engines drops it (put `runner` back).
@@ -278,10 +279,8 @@ class CoSimulation:
         if not k.free:
             return False
         newton = self._newton()
-        scale = b.state.densityScaling if b.state.densityScaling > 0 and \
-            newton.densityScaling else 1.0
-        k.mass = b.state.mass / scale                # the inertia NewtonIntegrator divides by
-        k.inertia = b.state.inertia[2] / scale
+        k.mass = b.state.mass                        # the inertia NewtonIntegrator divides by
+        k.inertia = b.state.inertia[2]
         g = newton.gravity
         k.weight = (b.state.mass * g[0], b.state.mass * g[1])
         b.state.isDamped = False
@@ -315,8 +314,6 @@ class CoSimulation:
                 if not free:
                     continue
                 mass = b.state.mass / self.thickness            # inertia per metre [kg/m]
-                if b.state.densityScaling > 0 and self._newton().densityScaling:
-                    mass /= b.state.densityScaling
                 scale = mass / k.core.mass
                 if scale < 1 - 1e-9:
                     raise ValueError(

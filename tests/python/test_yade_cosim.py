@@ -172,10 +172,10 @@ def test_time_step_and_wall_errors_are_clear(tmp_path):
 
 @needs_yade
 def test_slow_quick_dry_compression_through_yade_walls_settles_as_standalone(tmp_path):
-    """Slow (~40 s on 2 cores): the quick specimen A's dry 300 kPa compression twice in one
+    """Slow (~40 s on 2 cores): the quick specimen B's dry 300 kPa compression twice in one
     YADE process, standalone capnmm and with YADE Boxes as the box and plate (ForceEngine
     load, YADE gravity, the plate damped by CoSimulation as capnmm damps it), through O.run
-    (the coupling PyRunner)."""
+    (the coupling PyRunner). Both runs end at equilibrium."""
     import capnmm
     package = str(pathlib.Path(capnmm.__file__).resolve().parents[1])
     env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
@@ -183,19 +183,23 @@ def test_slow_quick_dry_compression_through_yade_walls_settles_as_standalone(tmp
         [package, *filter(None, os.environ.get("PYTHONPATH", "").split(os.pathsep))])
     script = HERE.parents[1] / "scripts" / "yade_compression.py"
     proc = subprocess.run([shutil.which("yade"), "-n", "-x", str(script), "--quick",
-                           "--standalone", "--specimens", "A", "--out",
+                           "--standalone", "--specimens", "B", "--out",
                            str(tmp_path)], cwd=tmp_path, env=env, capture_output=True,
                           text=True, timeout=900)
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    r = json.loads((tmp_path / "yade_compression.json").read_text())["A"]
+    r = json.loads((tmp_path / "yade_compression.json").read_text())["B"]
     alone, yade = r["standalone"], r["yade"]
-    assert yade["steps"] == yade["yade_iter"] == alone["steps"] and yade["dt"] == alone["dt"]
+    assert yade["steps"] == yade["yade_iter"] and yade["dt"] == alone["dt"]
+    assert alone["equilibrium"] and yade["equilibrium"]
     assert alone["settlement"] > 0
-    # CoSimulation(damping=DAMPING) integrates the plate as capnmm does, to round-off; but the
-    # quick run stops before equilibrium (unbalanced ~0.1) and is chaotic: a one-ulp shift of
-    # the standalone plate's start moves A's settlement by 0.03 %, a 1e-15 m shift by up to
-    # 2 % (doc/yade.md). Here they agree to < 0.01 %; the acceptance bound is 2 %.
+    # CoSimulation(damping=DAMPING) integrates the plate as capnmm does, to round-off, but the
+    # skeleton slides into a new fabric under the load and which one depends on round-off
+    # (doc/yade.md): the two equilibria need not be the same. The acceptance bound is 2 %.
     assert yade["settlement"] == pytest.approx(alone["settlement"], rel=0.02)
+    # Both plates at rest on the skeleton: the floor carries the plate load and the weight.
+    for run in (alone, yade):
+        assert -run["floor_reaction"] == pytest.approx(run["plate_load"] + run["weight"],
+                                                       rel=1e-3)
     # YADE's bottom Box gets capnmm's last floor contact force times t.
     assert yade["floor_force"][1] == pytest.approx(yade["thickness"] * yade["floor_reaction"],
                                                    rel=1e-12)
