@@ -18,12 +18,14 @@ BOX_MAT = dict(young=200e9, poisson=0.3, density=9000, frictionAngle=0.0)   # Ta
 DAMPING = 0.5                      # Cundall's local damping, rigid modes apart (doc/study.md)
 STEP_SCALE = 100                   # time step / critical step, by selective density scaling
 TOLERANCE = 1e-4                   # unbalanced force at equilibrium ...
-CALM_CHECKS = 3                    # ... at this many checks in a row
+CALM_CHECKS = 3                    # ... at this many checks in a row; or else a plate
+STILL = (25, 1e-4, 1e-3)           # still over 25 checks (< 1e-4 of the settlement), the
+                                   # median unbalanced < 1e-3: at rest but for water updates
 CHUNK = 2000                       # steps between progress lines and checks
 WATER_PERIOD = 500                 # steps between water updates (CHUNK is a multiple)
 # Steps: (settle min, settle max, load ramp, hold min, hold max).
 SCHEDULE = {"full": (10_000, 100_000, 40_000, 10_000, 2_000_000),
-            "quick": (4_000, 20_000, 10_000, 4_000, 600_000)}
+            "quick": (4_000, 20_000, 10_000, 4_000, 200_000)}
 
 
 def box_parts(width, height):
@@ -100,7 +102,9 @@ class Compression:
         settle_min, settle_max, ramp, hold_min, hold_max = self.schedule
         s, it = self.state, self.O.iter
         s["calm"] = s.get("calm", 0) + 1 if self.O.unbalancedForce < TOLERANCE else 0
-        calm = s["calm"] >= CALM_CHECKS
+        balanced = s["calm"] >= CALM_CHECKS
+        still = s["stage"] == "hold" and not balanced and self._still()
+        calm = balanced or still
         if s["stage"] == "settle" and it >= settle_min and (calm or it >= settle_max):
             s.update(stage="ramp", y0=self.plate.position[1], ramp_start=it,
                      settled=bool(calm), calm=0)
@@ -108,7 +112,22 @@ class Compression:
             s.update(stage="hold", hold_start=it, calm=0)
         elif s["stage"] == "hold" and it - s["hold_start"] >= hold_min and (
                 calm or it - s["hold_start"] >= hold_max):
-            s.update(stage="done", equilibrium=bool(calm))
+            s.update(stage="done", equilibrium=bool(calm),
+                     ended="balanced" if balanced else "still" if still else "limit")
+
+    def _still(self):
+        """The plate has moved less than STILL[1] of the settlement over the last STILL[0]
+        checks of the hold, with the median unbalanced force there below STILL[2]: the
+        skeleton is at rest, what is left of the unbalanced force being the nudges of the water
+        updates (a wet run's bridges are re-solved on grains that moved by nanometres; a bridge
+        that forms or fuses kicks the ratio up for a check or two)."""
+        checks, drift, unbalanced = STILL
+        h, s = self.state["history"], self.state
+        if len(h["step"]) < checks or h["step"][-checks] <= s["hold_start"]:
+            return False
+        window = h["settlement"][-checks:]
+        return (sorted(h["unbalanced"][-checks:])[checks // 2] < unbalanced
+                and max(window) - min(window) < drift * abs(window[-1]))
 
     def _eta(self, rate):
         """Seconds left at `rate` steps/s, up to the stage limits (an upper bound)."""
@@ -178,7 +197,8 @@ class Compression:
                    plate_load=PRESSURE * self.width, weight=weight,
                    floor_reaction=float(self.walls[0].force[1]),
                    plate_velocity=float(self.plate.velocity[1]),
-                   settled=s["settled"], equilibrium=s["equilibrium"], steps=self.O.iter,
+                   settled=s["settled"], equilibrium=s["equilibrium"], ended=s.get("ended"),
+                   steps=self.O.iter,
                    dt=self.O.dt, critical_step=self.critical_step, wall_seconds=s["wall"],
                    polygons=[g.vertices.tolist() for g in self.grains],
                    plate_bottom=self.height + self.plate.position[1] - self.plate_rest)

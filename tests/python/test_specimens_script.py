@@ -139,3 +139,22 @@ def test_swcc_knees_finds_the_breaks_of_a_three_stage_curve():
     log_sm = np.where(sr < 0.05, 3 - 20 * (sr - 0.05),
                       np.where(sr < 0.88, 3 - 0.5 * (sr - 0.05), 2.585 - 15 * (sr - 0.88)))
     assert swcc_knees(sr, 10 ** log_sm) == pytest.approx([0.05, 0.88], abs=1e-9)
+
+
+@pytest.mark.parametrize("settlement, unbalanced, hold_start, still", [
+    ([2e-5] * 25, [5e-4] * 25, 0, True),                        # at rest, water nudges only
+    ([2e-5] * 24 + [2e-5 * (1 + 2e-4)], [5e-4] * 25, 0, False),  # still creeping
+    ([2e-5] * 25, [5e-4] * 12 + [0.04] * 13, 0, False),         # mostly unbalanced
+    ([2e-5] * 25, [0.04] * 3 + [5e-4] * 22, 0, True),           # a bridge's kick or two
+    ([2e-5] * 25, [5e-4] * 25, 2000, False),                    # window reaches into the ramp
+])
+def test_a_still_plate_with_small_median_unbalance_ends_the_hold(settlement, unbalanced,
+                                                                  hold_start, still):
+    sys.path.insert(0, str(REPO / "scripts"))
+    from types import SimpleNamespace
+    from specimen_compression import STILL, Compression
+    assert STILL[0] == 25
+    steps = [2000 * (k + 1) for k in range(25)]
+    state = dict(hold_start=hold_start,
+                 history=dict(step=steps, settlement=settlement, unbalanced=unbalanced))
+    assert Compression._still(SimpleNamespace(state=state)) is still
