@@ -96,20 +96,30 @@ def summary(runs):
 
 
 def plot(results, path):
-    """Wet / dry - 1 per seed, with the mean and +- one standard error."""
+    """Wet against dry settlement per seed (log-log, the 1:1 line): how far each skeleton
+    collapses, and whether the water moves it up or down; open markers: a run that ended at
+    its step limit."""
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6, 4))
-    for k, (name, r) in enumerate(results.items()):
-        x = [k + 0.1 * (i - 0.5 * (len(r["seeds"]) - 1)) for i in range(len(r["seeds"]))]
-        ax.plot(x, [100 * v for v in r["ratio"]], "o", label=f"{name}: one seed each")
-        if r["ratio_error"] is not None:
-            ax.errorbar([k], [100 * r["ratio_mean"]], yerr=[100 * r["ratio_error"]], fmt="k_",
-                        capsize=8, markersize=20)
-    ax.axhline(0, color="0.5", lw=0.8)
-    ax.set_xticks(range(len(results)), list(results))
-    ax.set_ylabel("wet / dry settlement - 1 [%]")
-    ax.set_title("Compression to 300 kPa, wet at Sr 45 %: seeds and mean +- s.e.")
-    ax.legend(fontsize=8)
+    fig, ax = plt.subplots(figsize=(5.5, 5))
+    low, high = math.inf, 0.0
+    for name, r in results.items():
+        dry = [1e6 * v for v in r["settlement_dry"]]
+        wet = [1e6 * v for v in r["settlement_wet"]]
+        rest = [a and b for a, b in zip(r["equilibrium_dry"], r["equilibrium_wet"])]
+        line, = ax.plot([d for d, ok in zip(dry, rest) if ok],
+                        [w for w, ok in zip(wet, rest) if ok], "o", label=f"{name}: both at rest")
+        ax.plot([d for d, ok in zip(dry, rest) if not ok], [w for w, ok in zip(wet, rest) if not ok],
+                "o", mfc="none", color=line.get_color(), label=f"{name}: a run at its limit")
+        for seed, d, w in zip(r["seeds"], dry, wet):
+            ax.annotate(str(seed), (d, w), textcoords="offset points", xytext=(4, 4), fontsize=7)
+        low, high = min(low, *dry, *wet), max(high, *dry, *wet)
+    ax.plot([low / 2, 2 * high], [low / 2, 2 * high], color="0.5", lw=0.8, label="wet = dry")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("dry settlement [um]")
+    ax.set_ylabel("wet settlement (Sr 45 %) [um]")
+    ax.set_title("300 kPa compression, one point per skeleton seed")
+    ax.legend(fontsize=7)
     save_png(fig, path)
 
 
