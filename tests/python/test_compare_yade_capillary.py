@@ -7,7 +7,6 @@
 import json
 import math
 import os
-import shutil
 import subprocess
 import sys
 import time
@@ -17,13 +16,10 @@ import pytest
 
 import reference_geometry as rg
 from conftest import REPO, run_script
+from yade_support import needs_yade
 
 R, TS = 1e-5, 0.07275
 F3 = 2 * math.pi * R * TS  # 3D small-bridge contact force [N]
-
-needs_yade = pytest.mark.skipif(shutil.which("yade") is None,
-                                reason="yade not on PATH (apt-get install yade; "
-                                       "scripts/install_deps.sh installs it)")
 
 
 @pytest.mark.parametrize("args", [["--bogus"], ["--out", "FILE"]])

@@ -6,36 +6,20 @@ where YADE is not installed (scripts/install_deps.sh installs it)."""
 import json
 import os
 import pathlib
-import shutil
 import subprocess
 import sys
 
 import numpy as np
 import pytest
 
+from yade_support import capnmm_dir, needs_yade, run_yade, yade_result
+
 HERE = pathlib.Path(__file__).resolve().parent
 SCRIPT = HERE / "yade_scripts" / "cosim_checks.py"
-MARK = "CAPNMM_YADE_RESULT "
-
-needs_yade = pytest.mark.skipif(shutil.which("yade") is None,
-                                reason="yade not on PATH (apt-get install yade; "
-                                       "scripts/install_deps.sh installs it)")
 
 
 def run_mode(tmp_path, mode):
-    import capnmm
-    package = str(pathlib.Path(capnmm.__file__).resolve().parents[1])
-    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
-    env["PYTHONPATH"] = os.pathsep.join(
-        [package, *filter(None, os.environ.get("PYTHONPATH", "").split(os.pathsep))])
-    env["PYTHONDONTWRITEBYTECODE"] = "1"
-    proc = subprocess.run([shutil.which("yade"), "-n", "-x", str(SCRIPT), mode], cwd=tmp_path,
-                          env=env, capture_output=True, text=True, timeout=300)
-    out = proc.stdout + proc.stderr
-    assert proc.returncode == 0, f"yade failed ({proc.returncode}):\n{out}"
-    lines = [l for l in proc.stdout.splitlines() if l.startswith(MARK)]
-    assert len(lines) == 1, f"expected one {MARK!r} line:\n{out}"
-    return json.loads(lines[0][len(MARK):])
+    return yade_result(SCRIPT, mode, cwd=tmp_path)
 
 
 def test_capnmm_imports_without_yade_and_the_coupling_says_what_it_needs(tmp_path):
@@ -47,9 +31,7 @@ def test_capnmm_imports_without_yade_and_the_coupling_says_what_it_needs(tmp_pat
             "    capnmm.yade.CoSimulation([], thickness=1e-3)\n"
             "except ImportError as e:\n"
             "    print('ImportError:', e)\n")
-    import capnmm
-    package = str(pathlib.Path(capnmm.__file__).resolve().parents[1])
-    env = dict(os.environ, PYTHONPATH=package, PYTHONDONTWRITEBYTECODE="1")
+    env = dict(os.environ, PYTHONPATH=capnmm_dir(), PYTHONDONTWRITEBYTECODE="1")
     proc = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env,
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stdout + proc.stderr
@@ -176,17 +158,9 @@ def test_slow_quick_dry_compression_through_yade_walls_settles_as_standalone(tmp
     YADE process, standalone capnmm and with YADE Boxes as the box and plate (ForceEngine
     load, YADE gravity, the plate damped by CoSimulation as capnmm damps it), through O.run
     (the coupling PyRunner). Both runs end at equilibrium."""
-    import capnmm
-    package = str(pathlib.Path(capnmm.__file__).resolve().parents[1])
-    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
-    env["PYTHONPATH"] = os.pathsep.join(
-        [package, *filter(None, os.environ.get("PYTHONPATH", "").split(os.pathsep))])
     script = HERE.parents[1] / "scripts" / "yade_compression.py"
-    proc = subprocess.run([shutil.which("yade"), "-n", "-x", str(script), "--quick",
-                           "--standalone", "--specimens", "B", "--out",
-                           str(tmp_path)], cwd=tmp_path, env=env, capture_output=True,
-                          text=True, timeout=900)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
+    run_yade(script, "--quick", "--standalone", "--specimens", "B", "--out", tmp_path,
+             cwd=tmp_path, timeout=900)
     r = json.loads((tmp_path / "yade_compression.json").read_text())["B"]
     alone, yade = r["standalone"], r["yade"]
     assert yade["steps"] == yade["yade_iter"] and yade["dt"] == alone["dt"]
@@ -210,16 +184,8 @@ def test_slow_case2_shear_through_yade_translation_engine_peaks_as_standalone(tm
     """Slow (~25 s on 2 cores): Case 2's quick wet shear at Sm = Ts / 0.15 R, standalone and
     with the six box pieces as YADE Boxes, the upper half on a TranslationEngine, through
     CoSimulation.run."""
-    import capnmm
-    package = str(pathlib.Path(capnmm.__file__).resolve().parents[1])
-    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
-    env["PYTHONPATH"] = os.pathsep.join(
-        [package, *filter(None, os.environ.get("PYTHONPATH", "").split(os.pathsep))])
     script = HERE.parents[1] / "scripts" / "yade_case2.py"
-    proc = subprocess.run([shutil.which("yade"), "-n", "-x", str(script), "--quick", "--loop",
-                           "--out", str(tmp_path)], cwd=tmp_path, env=env,
-                          capture_output=True, text=True, timeout=900)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
+    run_yade(script, "--quick", "--loop", "--out", tmp_path, cwd=tmp_path, timeout=900)
     r = json.loads((tmp_path / "yade_case2.json").read_text())
     # The walls are kinematic on both sides and YADE moves them with the same arithmetic
     # (x += v dt), so the YADE-driven test is capnmm's to round-off: the peak within 1e-9

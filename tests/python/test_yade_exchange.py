@@ -4,26 +4,19 @@ YADE (no mocks; skipped where YADE is absent): a yade.pack 2D cloud -> capnmm gr
 capnmm specimen -> Polyhedra prisms that settle under YADE's gravity onto Polyhedra walls."""
 
 import itertools
-import json
 import math
-import os
 import pathlib
-import shutil
-import subprocess
 
 import numpy as np
 import pytest
+
+from yade_support import needs_yade, yade_result
 
 import capnmm
 from capnmm import yade_exchange as yx
 
 HERE = pathlib.Path(__file__).resolve().parent
 SCRIPT = HERE / "yade_scripts" / "capnmm_exchange.py"
-MARK = "CAPNMM_YADE_RESULT "
-
-needs_yade = pytest.mark.skipif(shutil.which("yade") is None,
-                                reason="yade not on PATH (apt-get install yade; "
-                                       "scripts/install_deps.sh installs it)")
 
 
 def random_disks(count, seed, touching=True):
@@ -148,20 +141,7 @@ def test_bad_specimens_are_refused_by_name_before_yade_is_needed(kw, message):
 
 @pytest.fixture(scope="module")
 def yade_run(tmp_path_factory):
-    import capnmm as pkg
-    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
-    env["PYTHONPATH"] = os.pathsep.join(
-        [str(pathlib.Path(pkg.__file__).resolve().parents[1]),
-         *filter(None, os.environ.get("PYTHONPATH", "").split(os.pathsep))])
-    env["PYTHONDONTWRITEBYTECODE"] = "1"
-    out = tmp_path_factory.mktemp("exchange")
-    proc = subprocess.run([shutil.which("yade"), "-n", "-x", str(SCRIPT)], cwd=out, env=env,
-                          capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 0, f"yade failed ({proc.returncode}):\n{proc.stdout[-3000:]}" \
-                                 f"\n{proc.stderr[-3000:]}"
-    lines = [l for l in proc.stdout.splitlines() if l.startswith(MARK)]
-    assert len(lines) == 1, f"expected one {MARK!r} line:\n{proc.stdout[-3000:]}"
-    return json.loads(lines[0][len(MARK):])
+    return yade_result(SCRIPT, cwd=tmp_path_factory.mktemp("exchange"))
 
 
 @needs_yade

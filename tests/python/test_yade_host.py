@@ -5,54 +5,21 @@ imported beside `import yade` in plain /usr/bin/python3. Skipped where YADE is n
 mode, so these tests start one YADE at a time."""
 
 import json
-import os
 import pathlib
-import shutil
 import subprocess
-import sys
 
 import pytest
+
+from yade_support import capnmm_dir, child_env, needs_yade, yade_result
 
 HERE = pathlib.Path(__file__).resolve().parent
 SCRIPT = HERE / "yade_scripts" / "capnmm_in_yade.py"
 YADE_PY = pathlib.Path("/usr/lib/x86_64-linux-gnu/yade-double/py")
-MARK = "CAPNMM_YADE_RESULT "
-
-
-def capnmm_dir():
-    """The folder holding the capnmm package this test session imports (the build's)."""
-    import capnmm
-    return str(pathlib.Path(capnmm.__file__).resolve().parents[1])
-
-
-def child_env():
-    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
-    env["PYTHONPATH"] = os.pathsep.join(
-        [capnmm_dir(), *filter(None, os.environ.get("PYTHONPATH", "").split(os.pathsep))])
-    env["PYTHONDONTWRITEBYTECODE"] = "1"
-    env["MPLBACKEND"] = "Agg"
-    return env
-
-
-def run_yade(tmp_path, *args, timeout=600):
-    yade = shutil.which("yade")
-    proc = subprocess.run([yade, "-n", "-x", str(SCRIPT), *map(str, args)], cwd=tmp_path,
-                          env=child_env(), capture_output=True, text=True, timeout=timeout)
-    out = proc.stdout + proc.stderr
-    assert proc.returncode == 0, f"yade failed ({proc.returncode}):\n{out}"
-    lines = [l for l in proc.stdout.splitlines() if l.startswith(MARK)]
-    assert len(lines) == 1, f"expected one {MARK!r} line:\n{out}"
-    return json.loads(lines[0][len(MARK):])
-
-
-needs_yade = pytest.mark.skipif(shutil.which("yade") is None,
-                                reason="yade not on PATH (apt-get install yade; "
-                                       "scripts/install_deps.sh installs it)")
 
 
 @needs_yade
 def test_capnmm_steps_inside_yade_in_lock_step_and_obeys_physics(tmp_path):
-    r = run_yade(tmp_path, "settle")
+    r = yade_result(SCRIPT, "settle", cwd=tmp_path, timeout=600)
     # The capnmm package YADE imported is the one under test.
     assert pathlib.Path(r["capnmmFile"]).resolve().parents[1] == pathlib.Path(capnmm_dir())
     # One shared dt, the smaller critical step (halved); one capnmm step per YADE step, from

@@ -4,46 +4,24 @@ each body's current, deformed boundary extruded over the slice thickness. Skippe
 is not installed. One YADE run (tests/python/yade_scripts/capnmm_proxies.py)."""
 
 import itertools
-import json
-import os
 import pathlib
-import shutil
-import subprocess
 
 import numpy as np
 import pytest
 
+from yade_support import needs_yade, yade_result
+
 HERE = pathlib.Path(__file__).resolve().parent
 SCRIPT = HERE / "yade_scripts" / "capnmm_proxies.py"
-MARK = "CAPNMM_YADE_RESULT "
 A = 1e-3          # the script's grain side [m]
 PROXY_MASK = 1 << 15
 
-needs_yade = pytest.mark.skipif(shutil.which("yade") is None,
-                                reason="yade not on PATH (apt-get install yade; "
-                                       "scripts/install_deps.sh installs it)")
-
-
-def child_env():
-    import capnmm
-    pkg = str(pathlib.Path(capnmm.__file__).resolve().parents[1])
-    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
-    env["PYTHONPATH"] = os.pathsep.join(
-        [pkg, *filter(None, os.environ.get("PYTHONPATH", "").split(os.pathsep))])
-    env["PYTHONDONTWRITEBYTECODE"] = "1"
-    return env
 
 
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
     out = tmp_path_factory.mktemp("proxies")
-    proc = subprocess.run([shutil.which("yade"), "-n", "-x", str(SCRIPT), str(out)], cwd=out,
-                          env=child_env(), capture_output=True, text=True, timeout=300)
-    text = proc.stdout + proc.stderr
-    assert proc.returncode == 0, f"yade failed ({proc.returncode}):\n{text}"
-    lines = [l for l in proc.stdout.splitlines() if l.startswith(MARK)]
-    assert len(lines) == 1, f"expected one {MARK!r} line:\n{text}"
-    return json.loads(lines[0][len(MARK):]), out
+    return yade_result(SCRIPT, out, cwd=out), out
 
 
 def prism(polygon, t):
