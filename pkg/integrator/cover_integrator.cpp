@@ -16,6 +16,9 @@ CoverIntegrator::CoverIntegrator(const PhysicalCover& cover, const ElasticMateri
   if (!std::isfinite(dt_) || dt_ <= 0)
     throw inputError("time_step: dt must be a finite number > 0 (got ", dt_, " s)");
   validate(damping_);
+  referencePositions_.resize(2 * static_cast<Eigen::Index>(cover_.patches().size()));
+  for (std::size_t p = 0; p < cover_.patches().size(); ++p)
+    referencePositions_.segment<2>(2 * static_cast<Eigen::Index>(p)) = cover_.patches()[p].position;
   elements_.reserve(cover_.elements().size());
   for (const ManifoldElement& e : cover_.elements())
     elements_.push_back(
@@ -47,14 +50,11 @@ void CoverIntegrator::halfKick(GrainState& s, bool first) const {
   const Real h = 0.5 * dt_, alpha = damping_.localDamping, c = damping_.viscousDamping;
   Real work = 0;
   if (damping_.rigidModes && alpha > 0) {
-    std::vector<Vec2> positions(cover_.patches().size());
-    for (std::size_t p = 0; p < positions.size(); ++p)
-      positions[p] = cover_.patches()[p].position + Vec2(s.u[static_cast<Eigen::Index>(2 * p)],
-                                                         s.u[static_cast<Eigen::Index>(2 * p + 1)]);
-    const Eigen::VectorXd damped = rigidModeDampedForce(s.force, s.v, s.mass, positions, alpha);
+    positions_ = referencePositions_ + s.u;
+    rigidModeDampedForce(s.force, s.v, s.mass, positions_, alpha, damped_);
     for (Eigen::Index i = 0; i < s.v.size(); ++i)
       if (s.mass[i] > 0)
-        work += halfKickWithDampedForce(s.v[i], s.mass[i], s.force[i], damped[i], h, c, first);
+        work += halfKickWithDampedForce(s.v[i], s.mass[i], s.force[i], damped_[i], h, c, first);
   } else {
     for (Eigen::Index i = 0; i < s.v.size(); ++i)
       if (s.mass[i] > 0) work += dampedHalfKick(s.v[i], s.mass[i], s.force[i], h, alpha, c, first);

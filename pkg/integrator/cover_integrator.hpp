@@ -66,6 +66,9 @@ class CoverIntegrator {
   Real dt_;
   DampingParameters damping_;
   std::vector<ElementData> elements_;
+  Eigen::VectorXd referencePositions_;  ///< patch positions (x0, y0, x1, ...) [m]
+  // Scratch of the rigid-mode damping (one integrator per grain), so a step allocates nothing.
+  mutable Eigen::VectorXd positions_, damped_;
 };
 
 }  // namespace capnmm

@@ -17,19 +17,18 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <vector>
 
 #include "core/math.hpp"
 
 namespace capnmm {
 
-/// Damped forces f~ (DOF order x0, y0, x1, ...) of one grain with Cundall's `alpha` in [0, 1):
-/// `force` the undamped net forces [N/m], `velocity` [m/s], `mass` the inertia per DOF [kg/m]
-/// (DOFs of mass 0 keep their force and take no part in the modes), `positions` the patches'
-/// current positions [m]. Falls back to per-DOF damping if the modes are degenerate (fewer than
-/// two patches with mass).
-Eigen::VectorXd rigidModeDampedForce(const Eigen::VectorXd& force, const Eigen::VectorXd& velocity,
-                                     const Eigen::VectorXd& mass,
-                                     const std::vector<Vec2>& positions, Real alpha);
+/// Damped forces f~ (DOF order x0, y0, x1, ...) of one grain with Cundall's `alpha` in [0, 1),
+/// written to `damped` (resized): `force` the undamped net forces [N/m], `velocity` [m/s],
+/// `mass` the inertia per DOF [kg/m] (DOFs of mass 0 keep their force and take no part in the
+/// modes), `positions` the patches' current positions in the same order (x0, y0, x1, ...) [m].
+/// Falls back to per-DOF damping if the modes are degenerate (fewer than two patches with mass).
+void rigidModeDampedForce(const Eigen::VectorXd& force, const Eigen::VectorXd& velocity,
+                          const Eigen::VectorXd& mass, const Eigen::VectorXd& positions, Real alpha,
+                          Eigen::VectorXd& damped);
 
 }  // namespace capnmm

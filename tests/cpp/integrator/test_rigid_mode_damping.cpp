@@ -126,8 +126,9 @@ TEST(RigidModeDamping, FewerThanTwoMassivePatchesFallBackToPerDof) {
   const Eigen::VectorXd f = (Eigen::VectorXd(4) << 1, -2, 3, 4).finished();
   const Eigen::VectorXd v = (Eigen::VectorXd(4) << 1, 1, -1, 0).finished();
   const Eigen::VectorXd m = (Eigen::VectorXd(4) << 2, 2, 0, 0).finished();
-  const std::vector<Vec2> x = {Vec2(0, 0), Vec2(1, 0)};
-  const Eigen::VectorXd d = rigidModeDampedForce(f, v, m, x, 0.5);
+  const Eigen::VectorXd x = (Eigen::VectorXd(4) << 0, 0, 1, 0).finished();
+  Eigen::VectorXd d;
+  rigidModeDampedForce(f, v, m, x, 0.5, d);
   EXPECT_DOUBLE_EQ(d[0], 0.5);   // 1 - 0.5 |1| sign(1)
   EXPECT_DOUBLE_EQ(d[1], -3.0);  // -2 - 0.5 |-2| sign(1)
   EXPECT_DOUBLE_EQ(d[2], 4.5);   // no mass: per DOF, 3 - 0.5 |3| sign(-1)
