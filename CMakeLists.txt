@@ -32,6 +32,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.6 CONFIG REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 # Clipper 6.4 (libpolyclipping-dev): pkg-config first, plain find_library as a fallback.
 find_package(PkgConfig QUIET)
@@ -58,7 +59,7 @@ endfunction()
 
 add_library(capnmm_core INTERFACE)
 target_include_directories(capnmm_core INTERFACE ${CMAKE_SOURCE_DIR}/pkg)
-target_link_libraries(capnmm_core INTERFACE Eigen3::Eigen)
+target_link_libraries(capnmm_core INTERFACE Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_features(capnmm_core INTERFACE cxx_std_17)
 
 capnmm_add_library(capnmm_geometry geometry capnmm_core)

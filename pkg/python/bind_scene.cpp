@@ -5,6 +5,7 @@
 
 #include "bindings.hpp"
 #include "core/errors.hpp"
+#include "core/parallel.hpp"
 #include "integrator/corotational_forces.hpp"
 #include "scene/AabbCollider.hpp"
 #include "scene/CallbackEngine.hpp"
@@ -279,6 +280,10 @@ void bindFunctors(py::module_& m) {
 }
 
 void bindEngines(py::module_& m) {
+  m.def("threads", &threads,
+        "threads the engines' parallel loops use (OMP_NUM_THREADS, else the cores)");
+  m.def("setThreads", &setThreads, py::arg("n"),
+        "sets the threads of the parallel loops (results do not depend on it)");
   py::class_<Engine, std::shared_ptr<Engine>>(m, "Engine", "one stage of every step")
       .def_readwrite("dead", &Engine::dead)
       .def_readwrite("label", &Engine::label)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "core/parallel.hpp"
 #include "dynamics/contact_transfer.hpp"
 #include "scene/boundary_load.hpp"
 #include "scene/scene.hpp"
@@ -58,16 +59,20 @@ void InteractionLoop::action(Scene& scene) {
     for (std::size_t j = 0; j < bodies[i]->current().size(); ++j)
       normals[first[i] + j] =
           Ig2_Polygon_Polygon_VertexEdgeGeom::edgeNormal(bodies[i]->current(), j);
-  ic.geoms.clear();
   std::vector<std::pair<int, int>> movable;  // the pairs with a movable body
-  for (const auto& [i, j] : ic.potentialPairs) {
-    const Body& a = scene.body(i);
-    const Body& b = scene.body(j);
-    if (a.fixed() && b.fixed()) continue;
-    if (pendularLaw) movable.emplace_back(i, j);
-    geom.append(a.current(), normals.data() + first[static_cast<std::size_t>(i)], i, b.current(),
-                normals.data() + first[static_cast<std::size_t>(j)], j, ic.geoms);
-  }
+  for (const auto& [i, j] : ic.potentialPairs)
+    if (!(scene.body(i).fixed() && scene.body(j).fixed())) movable.emplace_back(i, j);
+  pairGeoms_.resize(movable.size());
+  parallelFor(movable.size(), [&](std::size_t k) {
+    const auto [i, j] = movable[k];
+    pairGeoms_[k].clear();
+    geom.append(scene.body(i).current(), normals.data() + first[static_cast<std::size_t>(i)], i,
+                scene.body(j).current(), normals.data() + first[static_cast<std::size_t>(j)], j,
+                pairGeoms_[k]);
+  });
+  ic.geoms.clear();
+  for (std::size_t k = 0; k < movable.size(); ++k)
+    ic.geoms.insert(ic.geoms.end(), pairGeoms_[k].begin(), pairGeoms_[k].end());
   ic.phys.clear();
   ic.phys.reserve(ic.geoms.size());
   // Ip2 depends only on the two materials: reuse the last result while they are the same.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "contact/Ig2_Polygon_Polygon_VertexEdgeGeom.hpp"
 #include "contact/Ip2_GrainMat_GrainMat_ContactPhys.hpp"
@@ -44,6 +45,10 @@ class InteractionLoop : public Engine {
   const Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty& penaltyLaw() const {
     return pendularLaw ? pendularLaw->penalty : law;
   }
+
+ private:
+  // Each pair's contacts, found on several threads, then joined in pair order.
+  std::vector<std::vector<VertexEdgeGeom>> pairGeoms_;
 };
 
 /// Adds one contact's forces to its two bodies (open contacts add nothing). Vertex side at the

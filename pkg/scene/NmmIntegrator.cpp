@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "core/parallel.hpp"
 #include "integrator/corotational_forces.hpp"
 #include "scene/scene.hpp"
 
@@ -22,51 +23,60 @@ void NmmIntegrator::action(Scene& scene) {
     slotsDt_ = dt;
     slotsDamping_ = damping;
   }
-  netForceSum_ = 0;
-  carriers_ = 0;
-  kinetic_ = elastic_ = gravity_ = damping_ = 0;
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
+  for (std::size_t i = 0; i < bodies.size(); ++i) {  // integrators made before the threads
+    const Body& b = *bodies[i];
+    Slot& sl = slots_[i];
+    if (b.isDeformable() && !b.fixed() && (sl.body != &b || !sl.integrator))
+      sl.body = &b, sl.integrator = std::make_unique<CoverIntegrator>(
+                        b.grain().cover, b.grain().material, dt, damping);
+  }
+  tallies_.assign(bodies.size(), Tally{});
+  parallelFor(bodies.size(), [&](std::size_t i) {
     Body& b = *bodies[i];
     if (b.isDeformable())
-      integrateGrain(scene, b, i, dt);
+      integrateGrain(scene, b, i, tallies_[i]);
     else
-      integrateRigid(scene, b, dt);
+      integrateRigid(scene, b, dt, tallies_[i]);
     b.updateBoundary();
+  });
+  Tally sum;
+  for (const Tally& t : tallies_) {
+    sum.netForceSum += t.netForceSum, sum.carriers += t.carriers;
+    sum.kinetic += t.kinetic, sum.elastic += t.elastic, sum.gravity += t.gravity;
+    sum.damping += t.damping, sum.boundaryWork += t.boundaryWork;
   }
+  if (scene.trackEnergy) scene.energy.boundaryWork += sum.boundaryWork;
   Real contactSum = 0;
   std::size_t closed = 0;
   for (const ContactForce& f : scene.interactions.forces)
     if (f.state != ContactState::Open) contactSum += f.forceOnVertexBody.norm(), ++closed;
   if (closed > 0 && contactSum > 0)
-    scene.unbalancedForce =
-        (netForceSum_ / static_cast<Real>(carriers_)) / (contactSum / static_cast<Real>(closed));
+    scene.unbalancedForce = (sum.netForceSum / static_cast<Real>(sum.carriers)) /
+                            (contactSum / static_cast<Real>(closed));
   else
-    scene.unbalancedForce = netForceSum_ > 0 ? 1 : 0;
+    scene.unbalancedForce = sum.netForceSum > 0 ? 1 : 0;
   if (scene.trackEnergy) {
-    scene.energy.kinetic = kinetic_;
-    scene.energy.elastic = elastic_;
-    scene.energy.gravity = gravity_;
-    scene.energy.damping = damping_;
+    scene.energy.kinetic = sum.kinetic;
+    scene.energy.elastic = sum.elastic;
+    scene.energy.gravity = sum.gravity;
+    scene.energy.damping = sum.damping;
   }
 }
 
-void NmmIntegrator::integrateGrain(Scene& scene, Body& body, std::size_t slot, Real dt) {
+void NmmIntegrator::integrateGrain(const Scene& scene, Body& body, std::size_t slot, Tally& tally) {
   DeformableGrain& g = body.grain();
   GrainState& s = g.state;
   const Eigen::VectorXd& weight = body.trueMass();  // gravity acts on the true mass
   if (scene.trackEnergy) {
     for (Eigen::Index k = 0; k < s.u.size(); k += 2)
-      gravity_ -= weight[k] * scene.gravity.dot(Vec2(s.u[k], s.u[k + 1]));
-    damping_ += s.dampingDissipation;
+      tally.gravity -= weight[k] * scene.gravity.dot(Vec2(s.u[k], s.u[k + 1]));
+    tally.damping += s.dampingDissipation;
   }
   if (body.fixed()) {
-    if (scene.trackEnergy) elastic_ += elasticEnergy(g.cover, g.material, s.u);
+    if (scene.trackEnergy) tally.elastic += elasticEnergy(g.cover, g.material, s.u);
     return;
   }
-  Slot& sl = slots_[slot];
-  if (sl.body != &body || !sl.integrator)
-    sl.body = &body,
-    sl.integrator = std::make_unique<CoverIntegrator>(g.cover, g.material, dt, damping);
+  const Slot& sl = slots_[slot];
   for (Eigen::Index k = 0; k < s.u.size(); k += 2) {
     s.externalForce[k] += weight[k] * scene.gravity.x();
     s.externalForce[k + 1] += weight[k + 1] * scene.gravity.y();
@@ -78,24 +88,24 @@ void NmmIntegrator::integrateGrain(Scene& scene, Body& body, std::size_t slot, R
   // |f| as sqrt(fx^2 + fy^2), not std::hypot: several times cheaper, equal to round-off at
   // force scales (no overflow below 1e154 N/m).
   for (Eigen::Index k = 0; k < s.u.size(); k += 2)
-    netForceSum_ += std::sqrt(s.force[k] * s.force[k] + s.force[k + 1] * s.force[k + 1]),
-        ++carriers_;
+    tally.netForceSum += std::sqrt(s.force[k] * s.force[k] + s.force[k + 1] * s.force[k + 1]),
+        ++tally.carriers;
   if (scene.trackEnergy) {
-    kinetic_ += kineticEnergy(s);
-    elastic_ += elasticEnergy(g.cover, g.material, s.u);
+    tally.kinetic += kineticEnergy(s);
+    tally.elastic += elasticEnergy(g.cover, g.material, s.u);
   }
   sl.integrator->beginStep(s);
 }
 
-void NmmIntegrator::integrateRigid(Scene& scene, Body& body, Real dt) {
+void NmmIntegrator::integrateRigid(const Scene& scene, Body& body, Real dt, Tally& tally) const {
   RigidState& s = body.rigid();
   const Real trueMass = s.mass / body.massScale();
   if (scene.trackEnergy) {
     // Work done on the grains by velocity-driven DOFs over this step: minus the contact force
     // on the body times its displacement.
-    if (s.blocked & kBlockX) scene.energy.boundaryWork -= s.force.x() * s.velocity.x() * dt;
-    if (s.blocked & kBlockY) scene.energy.boundaryWork -= s.force.y() * s.velocity.y() * dt;
-    if (s.blocked & kBlockRotation) scene.energy.boundaryWork -= s.torque * s.angularVelocity * dt;
+    if (s.blocked & kBlockX) tally.boundaryWork -= s.force.x() * s.velocity.x() * dt;
+    if (s.blocked & kBlockY) tally.boundaryWork -= s.force.y() * s.velocity.y() * dt;
+    if (s.blocked & kBlockRotation) tally.boundaryWork -= s.torque * s.angularVelocity * dt;
   }
   const Vec2 f = s.force + s.appliedForce + trueMass * scene.gravity;
   const Real torque = s.torque + s.appliedTorque;
@@ -112,20 +122,20 @@ void NmmIntegrator::integrateRigid(Scene& scene, Body& body, Real dt) {
   }
   Vec2 freeForce{free[0] ? f.x() : 0, free[1] ? f.y() : 0};
   if (free[0] || free[1] || free[2]) {
-    netForceSum_ += freeForce.norm();
-    ++carriers_;
+    tally.netForceSum += freeForce.norm();
+    ++tally.carriers;
   }
   if (scene.trackEnergy) {  // free DOFs only: driven ones are the boundary's business
     const Vec2 moved = s.position - body.reference().centroid();
     for (int k = 0; k < 3; ++k)
-      if (free[k]) kinetic_ += 0.5 * inertia[k] * *velocity[k] * *velocity[k];
+      if (free[k]) tally.kinetic += 0.5 * inertia[k] * *velocity[k] * *velocity[k];
     for (int k = 0; k < 2; ++k)
-      if (free[k]) gravity_ -= trueMass * scene.gravity[k] * moved[k];
+      if (free[k]) tally.gravity -= trueMass * scene.gravity[k] * moved[k];
   }
   for (int k = 0; k < 3; ++k)
     if (free[k]) work += dampedHalfKick(*velocity[k], inertia[k], force[k], h, alpha, c, true);
   s.dampingDissipation -= work;
-  if (scene.trackEnergy) damping_ += s.dampingDissipation;
+  if (scene.trackEnergy) tally.damping += s.dampingDissipation;
   s.position += dt * s.velocity;
   s.angle += dt * s.angularVelocity;
   ++s.steps;

@@ -31,8 +31,15 @@ class NmmIntegrator : public Engine {
   DampingParameters damping;
 
  private:
-  void integrateGrain(Scene& scene, Body& body, std::size_t slot, Real dt);
-  void integrateRigid(Scene& scene, Body& body, Real dt);
+  /// One body's share of the step's sums: |net force| over its free carriers and their count;
+  /// energies (added up in body order, so the totals do not depend on the threads).
+  struct Tally {
+    Real netForceSum = 0;
+    std::size_t carriers = 0;
+    Real kinetic = 0, elastic = 0, gravity = 0, damping = 0, boundaryWork = 0;
+  };
+  void integrateGrain(const Scene& scene, Body& body, std::size_t slot, Tally& tally);
+  void integrateRigid(const Scene& scene, Body& body, Real dt, Tally& tally) const;
 
   struct Slot {
     const Body* body = nullptr;
@@ -41,10 +48,7 @@ class NmmIntegrator : public Engine {
   std::vector<Slot> slots_;  // by body id
   Real slotsDt_ = 0;         // the step and damping the slots were built with
   DampingParameters slotsDamping_;
-  // Accumulated this step: sum |net force| over free carriers and their count; energies.
-  Real netForceSum_ = 0;
-  std::size_t carriers_ = 0;
-  Real kinetic_ = 0, elastic_ = 0, gravity_ = 0, damping_ = 0, boundaryWork_ = 0;
+  std::vector<Tally> tallies_;  // by body id, this step
 };
 
 }  // namespace capnmm

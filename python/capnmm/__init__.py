@@ -23,7 +23,9 @@ from ._capnmm import (
     MeniscusResult,
     WaterPolygon,
     intersectionArea,
+    setThreads,
     signedArea,
+    threads,
 )
 from .bodies import Polygon, rectangle, regularPolygon
 from .capillary import CapillaryEngine, solve_capillary
@@ -55,5 +57,5 @@ __all__ = [
     "AabbCollider", "InteractionLoop", "Ig2_Polygon_Polygon_VertexEdgeGeom",
     "Ip2_GrainMat_GrainMat_ContactPhys", "Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty",
     "Law2_VertexEdgeGeom_ContactPhys_PendularCapillary", "NmmIntegrator", "PyRunner",
-    "VtkRecorder", "pack", "plot",
+    "VtkRecorder", "pack", "plot", "threads", "setThreads",
 ]

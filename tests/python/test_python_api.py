@@ -187,3 +187,16 @@ def test_contact_tolerance_turns_a_hairline_film_into_a_contact():
         solve_capillary(pair, radius=r, contact_tolerance=-1.0)
     with pytest.raises(ValueError, match="contactTolerance"):
         CapillaryEngine(radius=r, contactTolerance=-1.0)
+
+
+def test_threads_round_trip_and_refuse_less_than_one():
+    before = capnmm.threads()
+    assert before >= 1
+    try:
+        capnmm.setThreads(3)
+        assert capnmm.threads() == 3
+        with pytest.raises(ValueError, match="threads.*got 0"):
+            capnmm.setThreads(0)
+        assert capnmm.threads() == 3
+    finally:
+        capnmm.setThreads(before)
