@@ -44,10 +44,11 @@ class Compression:
     """One compression test: NMM grains (Table 2) in the rigid sample box, a free loading plate
     on top, gravity, and (wet) the capillary water at a held suction re-solved every
     WATER_PERIOD steps. Stages: settle (no load) to equilibrium, ramp the plate's load to
-    PRESSURE, hold it to equilibrium; the settlement is the plate's descent after settling."""
+    PRESSURE, hold it to equilibrium (or `hold_max` steps, default SCHEDULE's); the settlement
+    is the plate's descent after settling."""
 
     def __init__(self, polygons, width, height, spacing, grain_angle, wall_angle, suction,
-                 contact_tolerance, quick):
+                 contact_tolerance, quick, hold_max=None):
         from capnmm import (O, AabbCollider, CapillaryEngine, ForceResetter, Grain, GrainMat,
                             Ig2_Polygon_Polygon_VertexEdgeGeom, InteractionLoop,
                             Ip2_GrainMat_GrainMat_ContactPhys,
@@ -56,6 +57,8 @@ class Compression:
         self.O = O
         self.width, self.height = width, height
         self.schedule = SCHEDULE["quick" if quick else "full"]
+        if hold_max is not None:                       # a longer (or shorter) hold limit
+            self.schedule = self.schedule[:4] + (hold_max,)
         O.reset()
         grain_mat, box_mat = GrainMat(**GRAIN_MAT), GrainMat(**BOX_MAT)
         self.grains = [Grain(v, material=grain_mat, spacing=spacing, contactAngle=grain_angle)

@@ -16,6 +16,8 @@ Run
     --thickness T  the slice thickness [m] YADE's 3D bodies have (default 1e-3; the results per
                    metre do not depend on it)
     --standalone   also run specimen_compression.Compression as it is, in capnmm alone
+    --hold-max N   hold the load at most N steps (default: the schedule's, quick 200 000; A's
+                   quick skeleton needs ~0.75 M to come to rest)
     --yade-damping the plate damped by YADE's NewtonIntegrator (Cundall's formula as YADE has
                    it) instead of CoSimulation(damping=DAMPING), capnmm's formula; with it the
                    steps run through CoSimulation.run (an O.step loop), else through O.run
@@ -99,10 +101,10 @@ def skeleton(capnmm, name, seed, quick):
     return [v.tolist() for v in sk.polygons], width, height
 
 
-def compression(polygons, width, height, quick):
+def compression(polygons, width, height, quick, hold_max):
     spacing = (QUICK_SPACING if quick else SPACING) * D50
     return Compression(polygons, width, height, spacing, GRAIN_ANGLE, WALL_ANGLE, None,
-                       CONTACT_TOLERANCE, quick)
+                       CONTACT_TOLERANCE, quick, hold_max)
 
 
 def yade_box(corners, thickness, free):
@@ -151,7 +153,7 @@ def run_one(capnmm, name, args, log):
     out = dict(grains=len(polygons), width=width, height=height)
     never = math.inf                             # no checkpoints: one process, one run
     if args.standalone:
-        test = compression(polygons, width, height, args.quick)
+        test = compression(polygons, width, height, args.quick, args.hold_max)
         start = time.monotonic()
         r = test.run(f"{name} standalone", pathlib.Path("/nonexistent/none"), never, log)
         out["standalone"] = dict(settlement=r["settlement"], steps=r["steps"],
@@ -160,7 +162,7 @@ def run_one(capnmm, name, args, log):
                                  floor_reaction=r["floor_reaction"], dt=r["dt"],
                                  equilibrium=r["equilibrium"], plate_load=r["plate_load"],
                                  weight=r["weight"])
-    test = compression(polygons, width, height, args.quick)
+    test = compression(polygons, width, height, args.quick, args.hold_max)
     test.O = coupled(test, args.thickness, args.yade_damping, log)
     start = time.monotonic()
     r = test.run(f"{name} yade", pathlib.Path("/nonexistent/none"), never, log)
@@ -185,10 +187,13 @@ def parse_args(argv):
     p.add_argument("--thickness", type=float, default=1e-3)
     p.add_argument("--standalone", action="store_true")
     p.add_argument("--yade-damping", action="store_true")
+    p.add_argument("--hold-max", type=int)
     p.add_argument("--out", type=pathlib.Path)
     args = p.parse_args(argv)
     if not (args.thickness > 0 and math.isfinite(args.thickness)):
         p.error(f"--thickness: must be a finite number > 0 [m] (got {args.thickness})")
+    if args.hold_max is not None and args.hold_max < 1:
+        p.error(f"--hold-max: must be an integer >= 1 [steps] (got {args.hold_max})")
     return args
 
 

@@ -6,16 +6,18 @@ where YADE is not installed (scripts/install_deps.sh installs it)."""
 import json
 import os
 import pathlib
+import shutil
 import subprocess
 import sys
 
 import numpy as np
 import pytest
 
-from yade_support import capnmm_dir, needs_yade, run_yade, yade_result
+from yade_support import capnmm_dir, child_env, needs_yade, run_yade, yade_result
 
 HERE = pathlib.Path(__file__).resolve().parent
 SCRIPT = HERE / "yade_scripts" / "cosim_checks.py"
+COMPRESSION = HERE.parents[1] / "scripts" / "yade_compression.py"
 
 
 def run_mode(tmp_path, mode):
@@ -153,12 +155,22 @@ def test_time_step_and_wall_errors_are_clear(tmp_path):
 
 
 @needs_yade
+@pytest.mark.parametrize("args, words", [(["--hold-max", "0"], "--hold-max"),
+                                         (["--thickness", "-1"], "--thickness")])
+def test_compression_script_names_a_bad_option(tmp_path, args, words):
+    proc = subprocess.run([shutil.which("yade"), "-n", "-x", str(COMPRESSION), "--quick", *args],
+                          cwd=tmp_path, env=child_env(), capture_output=True, text=True,
+                          timeout=120)
+    assert proc.returncode == 2 and words in proc.stderr, proc.stderr
+
+
+@needs_yade
 def test_slow_quick_dry_compression_through_yade_walls_settles_as_standalone(tmp_path):
     """Slow (~40 s on 2 cores): the quick specimen B's dry 300 kPa compression twice in one
     YADE process, standalone capnmm and with YADE Boxes as the box and plate (ForceEngine
     load, YADE gravity, the plate damped by CoSimulation as capnmm damps it), through O.run
     (the coupling PyRunner). Both runs end at equilibrium."""
-    script = HERE.parents[1] / "scripts" / "yade_compression.py"
+    script = COMPRESSION
     run_yade(script, "--quick", "--standalone", "--specimens", "B", "--out", tmp_path,
              cwd=tmp_path, timeout=900)
     r = json.loads((tmp_path / "yade_compression.json").read_text())["B"]
