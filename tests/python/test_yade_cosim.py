@@ -83,6 +83,26 @@ def test_yade_engines_move_capnmm_walls_exactly_each_step(tmp_path):
 
 
 @needs_yade
+def test_yade_kinem_cnd_engine_shears_the_capnmm_box_exactly_each_step(tmp_path):
+    r = run_mode(tmp_path, "shearbox")
+    yade = np.array(r["seen"]["yade"])        # (steps, bottom/top/left/right, 4 vertices, xy)
+    capnmm = np.array(r["seen"]["capnmm"])
+    assert yade.shape == capnmm.shape == (r["steps"], 4, 4, 2)
+    gap = np.linalg.norm(yade[:, :, :, None, :] - capnmm[:, :, None, :, :], axis=-1).min(-1)
+    assert gap.max() < 1e-15
+    # KinemCNDEngine moved the top by n dt v along x, the sides by half of it, and turned both
+    # sides clockwise by the same angle to follow the top; the bottom stayed.
+    shear = r["steps"] * r["dt"] * r["speed"]
+    assert r["topMoved"] == pytest.approx(shear, rel=1e-9)
+    assert r["sideMoved"] == pytest.approx(0.5 * shear, rel=1e-9)
+    assert r["sideAngle"] == r["rightAngle"] < -0.005
+    assert np.abs(capnmm[:, 0] - capnmm[0, 0]).max() == 0
+    # capnmm's last step saw the top after n - 1 steps of YADE's
+    seen = (r["steps"] - 1) * r["dt"] * r["speed"]
+    assert np.abs(capnmm[-1, 1] - capnmm[0, 1]).max() == pytest.approx(seen, rel=1e-6)
+
+
+@needs_yade
 def test_yade_plate_under_force_engine_and_gravity_rests_on_capnmm_grain(tmp_path):
     r = run_mode(tmp_path, "plate")
     t, g = r["t"], r["g"]

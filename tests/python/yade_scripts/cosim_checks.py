@@ -7,6 +7,9 @@ floor       a deformable capnmm grain settles on a fixed YADE Box floor under ca
 kinematics  a YADE Box driven by TranslationEngine and a YADE Facet turned by RotationEngine
             about an axis off its slab: the capnmm walls' vertices seen by capnmm's step, and
             the YADE slices at the same step
+shearbox    YADE's simple shear box moved by KinemCNDEngine (the top Box translated, the two
+            side Boxes translated and turned about z to follow it): the capnmm walls of the
+            bottom, top and sides seen by capnmm's step, and the YADE slices at the same step
 plate       a YADE plate (ForceEngine load + YADE gravity) rests on a capnmm grain on a YADE
             floor, damped on both sides, until at rest
 leapfrog    undamped: a YADE plate drops on a capnmm grain; the same plate as a free capnmm
@@ -24,7 +27,8 @@ import capnmm
 import capnmm.yade
 from yade import O, utils
 from yade.wrapper import (ForceEngine, ForceResetter, GlobalStiffnessTimeStepper,
-                          NewtonIntegrator, PyRunner, RotationEngine, TranslationEngine)
+                          KinemCNDEngine, NewtonIntegrator, PyRunner, RotationEngine,
+                          TranslationEngine)
 
 A = 1e-3            # grain side [m]
 T = 1e-3            # slice thickness [m]
@@ -127,6 +131,50 @@ def kinematics():
                 boxMoved=[O.bodies[box].state.pos[k] - [3 * A, 0.5 * A][k] for k in (0, 1)],
                 facetAngle=2 * math.atan2(O.bodies[facet].state.ori[2],
                                           O.bodies[facet].state.ori[3]))
+
+
+def shearbox():
+    """A 2A x A box of wall thickness 0.2 A: bottom and top Boxes, left and right Boxes between
+    them, front and back Boxes off the slice (KinemCNDEngine needs all six; only the four
+    crossing z = 0 are capnmm walls). Sheared at 0.05 m/s for 300 steps."""
+    capnmm.O.reset()
+    O.reset()
+    w = 0.1 * A                                            # half thickness of a wall
+    ids = dict(
+        bottom=O.bodies.append(utils.box((A, -w, 0), (A + 2 * w, w, 0.5 * T), fixed=True)),
+        top=O.bodies.append(utils.box((A, A + w, 0), (A + 2 * w, w, 0.5 * T), fixed=True)),
+        left=O.bodies.append(utils.box((-w, 0.5 * A, 0), (w, 0.5 * A, 0.5 * T), fixed=True)),
+        right=O.bodies.append(utils.box((2 * A + w, 0.5 * A, 0), (w, 0.5 * A, 0.5 * T),
+                                        fixed=True)),
+        front=O.bodies.append(utils.box((A, 0.5 * A, 0.5 * T + w), (A, 0.5 * A, w), fixed=True)),
+        back=O.bodies.append(utils.box((A, 0.5 * A, -0.5 * T - w), (A, 0.5 * A, w), fixed=True)))
+    coupled = ("bottom", "top", "left", "right")
+    seen = {"yade": [], "capnmm": []}
+
+    def before():
+        seen["yade"].append([yade_slice(O.bodies[ids[k]]) for k in coupled])
+
+    globals()["before"] = before
+    speed = 0.05
+    engines(0.0, (0, 0, 0), [
+        KinemCNDEngine(shearSpeed=speed, gammalim=1.0, id_topbox=ids["top"],
+                       id_boxbas=ids["bottom"], id_boxleft=ids["left"],
+                       id_boxright=ids["right"], id_boxfront=ids["front"],
+                       id_boxback=ids["back"]),
+        PyRunner(command="before()", iterPeriod=1, initRun=True)])
+    walls = [capnmm.yade.wall_from_yade(ids[k]) for k in coupled]
+    capnmm.O.engines = [lambda scene: seen["capnmm"].append(
+        [wall._core.vertices.tolist() for wall in walls])]
+    O.dt = capnmm.O.dt = 1e-6
+    capnmm.yade.CoSimulation([(ids[k], wall) for k, wall in zip(coupled, walls)], thickness=T)
+    O.run(300, True)
+    left = O.bodies[ids["left"]].state
+    return dict(seen=seen, steps=O.iter, dt=O.dt, speed=speed, halfThickness=w,
+                topMoved=O.bodies[ids["top"]].state.pos[0] - A,
+                sideMoved=left.pos[0] + w, sideHeight=left.pos[1],
+                sideAngle=2 * math.atan2(left.ori[2], left.ori[3]),
+                rightAngle=2 * math.atan2(O.bodies[ids["right"]].state.ori[2],
+                                          O.bodies[ids["right"]].state.ori[3]))
 
 
 def plate():
@@ -271,8 +319,8 @@ def dt_errors():
     return out
 
 
-MODES = {"floor": floor, "kinematics": kinematics, "plate": plate, "leapfrog": leapfrog,
-         "damped": damped, "dt": dt_errors}
+MODES = {"floor": floor, "kinematics": kinematics, "shearbox": shearbox, "plate": plate,
+         "leapfrog": leapfrog, "damped": damped, "dt": dt_errors}
 mode = sys.argv[1] if len(sys.argv) > 1 else ""
 if mode not in MODES:
     raise SystemExit(f"cosim_checks.py: unknown mode {mode!r} (one of {sorted(MODES)})")
