@@ -63,7 +63,8 @@ void NmmIntegrator::action(Scene& scene) {
   }
 }
 
-void NmmIntegrator::integrateGrain(const Scene& scene, Body& body, std::size_t slot, Tally& tally) {
+void NmmIntegrator::integrateGrain(const Scene& scene, Body& body, std::size_t slot,
+                                   Tally& tally) const {
   DeformableGrain& g = body.grain();
   GrainState& s = g.state;
   const Eigen::VectorXd& weight = body.trueMass();  // gravity acts on the true mass

@@ -38,7 +38,7 @@ class NmmIntegrator : public Engine {
     std::size_t carriers = 0;
     Real kinetic = 0, elastic = 0, gravity = 0, damping = 0, boundaryWork = 0;
   };
-  void integrateGrain(const Scene& scene, Body& body, std::size_t slot, Tally& tally);
+  void integrateGrain(const Scene& scene, Body& body, std::size_t slot, Tally& tally) const;
   void integrateRigid(const Scene& scene, Body& body, Real dt, Tally& tally) const;
 
   struct Slot {
