@@ -35,7 +35,7 @@ std::vector<Real> snapshot(const Scene& scene) {
 
 /// 20 grains (squares and tilted pentagons, rows alternating) pressed into a box, overlapping, run
 /// 400 damped steps under gravity on `n` threads.
-std::vector<Real> dropGrains(int n) {
+std::vector<Real> pressedGrains(int n) {
   const int before = threads();
   setThreads(n);
   Scene scene;
@@ -63,8 +63,8 @@ std::vector<Real> dropGrains(int n) {
 }
 
 TEST(ParallelStep, SameSceneBitForBitOnOneTwoAndThreeThreads) {
-  const std::vector<Real> one = dropGrains(1);
-  const std::vector<Real> two = dropGrains(2), three = dropGrains(3);
+  const std::vector<Real> one = pressedGrains(1);
+  const std::vector<Real> two = pressedGrains(2), three = pressedGrains(3);
   ASSERT_EQ(one.size(), two.size());
   ASSERT_EQ(one.size(), three.size());
   std::size_t differ = 0;
