@@ -47,8 +47,8 @@ Description
 
 Outputs in DIR: results.json ({A, B}: grains, porosity, d50, cu, coordination, contact_fraction,
 wall_face_fraction, swcc and swcc_after_compression {saturation, suction, radius, n_menisci, chi,
-suction_stress, matched}, settlement_dry, settlement_wet [m], wet_suction, wet_saturation,
-compression {dry, wet}: settlement history, floor reaction, steps, equilibrium, wall seconds),
+suction_stress, matched, net_force (|sum of the capillary forces| / largest body force)},
+settlement_dry, settlement_wet [m], wet_suction, wet_saturation, compression {dry, wet}: settlement history, floor reaction, steps, equilibrium, wall seconds),
 swcc.png, menisci_chi.png, compression.png, before_after.png (SWCC, chi and chi Sm before and
 after compression), water_<specimen>_<Sr>.png and water_<specimen>_<Sr>_after.png.
 Progress: one line per 2000 steps (stage, step, time, load, settlement, unbalanced, ETA bound).
@@ -154,7 +154,7 @@ def swcc(capnmm, label, grains, walls, width, top, targets, pictures, log):
     (warm-started from the last radius); returns the swcc dict. pictures: {Sr: png path}."""
     pore, domain = pore_area(width, top, grains), specimen_domain(width, top)
     rows = {k: [] for k in ("saturation", "suction", "radius", "n_menisci", "chi",
-                            "suction_stress", "matched")}
+                            "suction_stress", "matched", "net_force")}
     guess, start = None, time.monotonic()
     for k, sr in enumerate(targets):
         res = capnmm.solve_capillary(grains + walls, water_area=sr * pore, surface_tension=TS,
@@ -164,7 +164,8 @@ def swcc(capnmm, label, grains, walls, width, top, targets, pictures, log):
         for key, value in (("saturation", res.saturation), ("suction", res.suction),
                            ("radius", res.radius), ("n_menisci", res.nMenisci),
                            ("chi", res.chi), ("suction_stress", res.chi * res.suction),
-                           ("matched", res.areaMatched)):
+                           ("matched", res.areaMatched),
+                           ("net_force", res.balance.relativeForce)):
             rows[key].append(value)
         elapsed = time.monotonic() - start
         log(f"  {label}: Sr {res.saturation:.3f} (target {sr:.3f}), "

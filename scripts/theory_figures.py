@@ -271,20 +271,19 @@ def bay_cluster():
 
 def fig_cluster(out):
     polys = bay_cluster()
-    stages = [(0.30, "separate bridges"), (0.50, "fused bridges, pore still open"),
+    stages = [(0.30, "separate bridges"), (0.50, "crossed arcs merged: one 0-2 meniscus"),
               (0.65, "0-2 half bridge closes the pore: filled")]
     fig, axes = plt.subplots(1, 3, figsize=(10.5, 4.3))
     for ax, (r, label) in zip(axes, stages):
         res = solve_capillary(polys, radius=r, surface_tension=TS)
-        # Newton's third law: exact for separate bridges and once the bay has filled; broken
-        # while fused arcs still bound open air (doc/theory.md, Limitations).
+        # Newton's third law holds at every stage (doc/theory.md §6); at r = 0.5 the crossed
+        # inner arcs of 0-1 and 1-2 have given way to one meniscus from grain 0 to grain 2.
         residual = np.linalg.norm(res.force.sum(axis=0))
         largest = np.linalg.norm(res.force, axis=1).max()
+        assert residual < 1e-9 * largest, (r, residual, largest)
         if r == 0.50:
-            assert res.nMenisci == 2 and residual > 0.1 * largest, (res.nMenisci, residual)
-            label += f"\nforces sum to {residual / TS:.2f} Ts ({residual / largest:.0%} of max)"
-        else:
-            assert residual < 1e-9 * largest, (r, residual, largest)
+            assert any({m.body1, m.body2} == {0, 2} for m in res.menisci), res.menisci
+            label += f"\nforces sum to {residual / largest:.0e} of the largest"
         # No outlines: result.water holds each cluster and each filled pocket as its own
         # polygon; the real water-air interfaces are the surviving menisci, drawn in red.
         draw_water(ax, res, ec="none")

@@ -46,9 +46,29 @@ struct BodyCapillaryResult {
   Vec2 force{0, 0};         ///< forceSuction + forceTension [N/m]
   Real torque = 0;          ///< about the body centroid, anticlockwise positive [N m/m]
   int nContactLines = 0;    ///< contact lines (meniscus ends) on this body
-  /// The wetted stretches as straight pieces (from, to) of the body's edges, anticlockwise [m];
-  /// suction acts on each along the edge's outward normal.
-  std::vector<std::pair<Vec2, Vec2>> wettedPieces;
+};
+
+/// One capillary force on a body, where it acts: the suction on a straight wetted piece (its
+/// resultant, at the piece's middle) or the tension at a contact line. A body's loads sum to its
+/// force and torque.
+struct CapillaryLoad {
+  int body = -1;
+  Vec2 point{0, 0};  ///< where the force acts [m]
+  Vec2 force{0, 0};  ///< [N/m]
+};
+
+/// How well the water's forces obey Newton's third law (doc/theory.md §6).
+struct ForceBalance {
+  Vec2 netForce{0, 0};      ///< sum of the capillary forces on all bodies [N/m]
+  Real netTorque = 0;       ///< sum of their torques about the centre of the bodies' box [N m/m]
+  Real relativeForce = 0;   ///< |netForce| / largest body force [-]
+  Real relativeTorque = 0;  ///< |netTorque| / (largest body force x median body size) [-]
+  /// Pieces of free water boundary that are not one meniscus of radius r (left by the stages of
+  /// doc/theory.md §5), closed by forces at their two contact lines.
+  int closedChains = 0;
+  /// Largest change those closing forces made to the tension at a contact line, / largest body
+  /// force [-] (0 when every free boundary piece is a meniscus).
+  Real closureForce = 0;
 };
 
 /// What a capillary solve returns.
@@ -69,8 +89,10 @@ struct CapillaryResult {
   /// below the target.
   bool areaMatched = true;
   std::vector<BodyCapillaryResult> bodies;
+  std::vector<CapillaryLoad> loads;  ///< every force of the water, where it acts
   std::vector<MeniscusResult> menisci;
   std::vector<WaterPolygon> water;  ///< the water distribution
+  ForceBalance balance;             ///< net force and torque of the water on all bodies
 };
 
 }  // namespace capnmm

@@ -50,6 +50,17 @@ bool MeniscusSearch::arcIsClear(const Vec2& centre, Real radius, Real start, Rea
   return true;
 }
 
+Meniscus MeniscusSearch::meniscusAt(int first, int second, Real radius,
+                                    const std::vector<CtPiece>& firstClockwise,
+                                    const std::vector<CtPiece>& secondAnticlockwise,
+                                    const CtCrossing& c) const {
+  const Real sF =
+      contactParameter(first, firstClockwise[static_cast<std::size_t>(c.pieceFirst)], c.pointFirst);
+  const Real sS = contactParameter(
+      second, secondAnticlockwise[static_cast<std::size_t>(c.pieceSecond)], c.pointSecond);
+  return makeMeniscus(first, sF, c.pointFirst, second, sS, c.pointSecond, c.centre, radius);
+}
+
 std::optional<Meniscus> MeniscusSearch::find(int first, int second, Real radius,
                                              const std::vector<CtPiece>& firstClockwise,
                                              const std::vector<CtPiece>& secondAnticlockwise,
@@ -68,11 +79,7 @@ std::optional<Meniscus> MeniscusSearch::find(int first, int second, Real radius,
     if (sweep <= 1e-9 || sweep > kPi * (1 + 1e-9)) continue;
     if (!arcIsClear(c.centre, radius, start, sweep, first, c.pointFirst, second, c.pointSecond))
       continue;
-    const Real sF = contactParameter(first, firstClockwise[static_cast<std::size_t>(c.pieceFirst)],
-                                     c.pointFirst);
-    const Real sS = contactParameter(
-        second, secondAnticlockwise[static_cast<std::size_t>(c.pieceSecond)], c.pointSecond);
-    Meniscus m = makeMeniscus(first, sF, c.pointFirst, second, sS, c.pointSecond, c.centre, radius);
+    Meniscus m = meniscusAt(first, second, radius, firstClockwise, secondAnticlockwise, c);
     const Real distance = distanceToNeck(m, fw, sw, neck);
     if (!best || distance < bestDistance) {
       bestDistance = distance;

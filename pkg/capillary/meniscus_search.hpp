@@ -25,6 +25,12 @@ class MeniscusSearch {
                                const std::vector<CtPiece>& secondAnticlockwise,
                                const PairNeck& neck) const;
 
+  /// The meniscus at a crossing of `first`'s clockwise CT with `second`'s anticlockwise one.
+  Meniscus meniscusAt(int first, int second, Real radius,
+                      const std::vector<CtPiece>& firstClockwise,
+                      const std::vector<CtPiece>& secondAnticlockwise,
+                      const CtCrossing& crossing) const;
+
   /// True if the arc (clockwise from `start` by `sweep`) enters no body and its ends lie inside
   /// no body other than their own.
   bool arcIsClear(const Vec2& centre, Real radius, Real start, Real sweep, int first,

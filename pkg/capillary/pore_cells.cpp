@@ -10,9 +10,16 @@
 
 namespace capnmm {
 
+ClipperLib::Path slitAcross(const Vec2& a, const Vec2& b, const Vec2& fallback,
+                            const IntegerFrame& frame) {
+  const Real unit = 1 / frame.toUnits(1);
+  const Vec2 along = (b - a).squaredNorm() > 0 ? Vec2(b - a) : fallback;
+  const Vec2 d = along.normalized(), w = perpLeft(d) * (kThroatSlitHalfWidth * unit);
+  const Vec2 over = d * (kThroatSlitHalfWidth * unit);
+  return frame.toPath({a - over - w, b + over - w, b + over + w, a - over + w});
+}
+
 namespace {
-// Half width of a throat cut and its overshoot into the bodies, in grid units.
-constexpr double kSlitUnits = 8;
 
 // Distance from p to the nearest edge of the rings.
 Real distanceToRings(const std::vector<Ring>& rings, const Vec2& p) {
@@ -96,16 +103,13 @@ PoreCells::PoreCells(const std::vector<CapillaryBody>& bodies, const std::vector
     isAccepted[k] = 1;
     accepted.emplace_back(a, b);
     // Touching bodies give a throat of zero length: cut it along the line of centroids.
-    const Vec2 along = (b - a).squaredNorm() > 0
-                           ? Vec2(b - a)
-                           : Vec2(bodies[static_cast<std::size_t>(j)].shape.centroid() -
-                                  bodies[static_cast<std::size_t>(i)].shape.centroid());
-    const Vec2 d = along.normalized(), w = perpLeft(d) * (kSlitUnits * unit);
-    const Vec2 over = d * (kSlitUnits * unit);
     Throat t;
     t.first = i;
     t.second = j;
-    t.slit = {frame.toPath({a - over - w, b + over - w, b + over + w, a - over + w})};
+    t.slit = {slitAcross(a, b,
+                         bodies[static_cast<std::size_t>(j)].shape.centroid() -
+                             bodies[static_cast<std::size_t>(i)].shape.centroid(),
+                         frame)};
     throats_.push_back(std::move(t));
     slits.push_back(throats_.back().slit.front());
   }
@@ -132,7 +136,7 @@ PoreCells::PoreCells(const std::vector<CapillaryBody>& bodies, const std::vector
     const auto& [a, b] = accepted[t];
     const auto& slit = throats_[t].slit.front();
     const Vec2 across = frame.toReal(slit[3]) - frame.toReal(slit[0]);
-    const Vec2 mid = 0.5 * (a + b), side = across.normalized() * (4 * kSlitUnits * unit);
+    const Vec2 mid = 0.5 * (a + b), side = across.normalized() * (4 * kThroatSlitHalfWidth * unit);
     throats_[t].cellA = cellAt(frame.toInt(mid + side));
     throats_[t].cellB = cellAt(frame.toInt(mid - side));
   }

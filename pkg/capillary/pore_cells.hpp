@@ -17,6 +17,14 @@
 
 namespace capnmm {
 
+/// Half the width of the slit cut along a throat [grid steps].
+constexpr double kThroatSlitHalfWidth = 8;
+
+/// A thin cut across the segment (a, b), reaching kThroatSlitHalfWidth past both ends; a
+/// segment of zero length is cut along `fallback` [grid units].
+ClipperLib::Path slitAcross(const Vec2& a, const Vec2& b, const Vec2& fallback,
+                            const IntegerFrame& frame);
+
 /// One cell of the pore space.
 struct PoreCell {
   IntRegion region;

@@ -36,6 +36,25 @@ void collect(const PolyNode& node, std::vector<IntRegion>& out) {
 }
 }  // namespace
 
+IntPaths closeGaps(const IntPaths& a, double units) {
+  IntPaths grown, out;
+  ClipperOffset grow;
+  grow.AddPaths(a, jtMiter, etClosedPolygon);
+  grow.Execute(grown, units);
+  ClipperOffset shrink;
+  shrink.AddPaths(grown, jtMiter, etClosedPolygon);
+  shrink.Execute(out, -units);
+  return out;
+}
+
+IntPaths offsetRound(const IntPaths& a, double delta, double sagitta) {
+  IntPaths out;
+  ClipperOffset offset(2.0, sagitta);
+  offset.AddPaths(a, jtRound, etClosedPolygon);
+  offset.Execute(out, delta);
+  return out;
+}
+
 IntegerFrame::IntegerFrame(const Aabb& extent) : origin_(extent.lo) {
   const Vec2 span = extent.hi - extent.lo;
   scale_ = kGridSteps / std::max({span.x(), span.y(), 1e-300});
@@ -62,6 +81,13 @@ Ring IntegerFrame::toRing(const Path& path) const {
   ring.reserve(path.size());
   for (const IntPoint& p : path) ring.push_back(toReal(p));
   return ring;
+}
+
+Aabb IntegerFrame::box(const IntPaths& paths) const {
+  Aabb out{toReal(paths.front().front()), toReal(paths.front().front())};
+  for (const Path& path : paths)
+    for (const IntPoint& p : path) out.include(toReal(p));
+  return out;
 }
 
 Real IntegerFrame::area(const IntPaths& paths) const {

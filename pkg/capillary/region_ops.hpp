@@ -24,6 +24,8 @@ class IntegerFrame {
   double toUnits(Real length) const { return length * scale_; }
   /// Signed area of paths [m^2] (holes negative).
   Real area(const IntPaths& paths) const;
+  /// Bounding box of non-empty paths [m].
+  Aabb box(const IntPaths& paths) const;
 
  private:
   Vec2 origin_;
@@ -36,6 +38,14 @@ IntPaths unite(const IntPaths& a);
 IntPaths subtract(const IntPaths& a, const IntPaths& b);
 /// a ∩ b.
 IntPaths intersect(const IntPaths& a, const IntPaths& b);
+
+/// The regions grown by `units` grid steps and shrunk back (a closing): pieces less than
+/// 2 `units` apart join, and nothing else moves by more than a few steps.
+IntPaths closeGaps(const IntPaths& a, double units);
+
+/// The regions grown (delta > 0) or shrunk (delta < 0) by |delta| grid steps, with round
+/// corners polygonised to within `sagitta` grid steps of the circle.
+IntPaths offsetRound(const IntPaths& a, double delta, double sagitta);
 
 /// One connected region: an outer boundary and its holes.
 struct IntRegion {

@@ -5,6 +5,8 @@
 #include <limits>
 #include <numeric>
 
+#include "capillary/water_forces.hpp"
+
 namespace capnmm {
 
 namespace {
@@ -19,34 +21,6 @@ PairNeck swapped(const PairNeck& n) {
     if (n.overlapping) p.opensOnFirst = !p.opensOnFirst;
   }
   return s;
-}
-
-// Boundary intervals (start parameter, length) on a closed boundary, merged.
-std::vector<std::pair<Real, Real>> mergeIntervals(std::vector<std::pair<Real, Real>> in,
-                                                  Real perimeter) {
-  std::vector<std::pair<Real, Real>> flat;
-  for (auto [s, len] : in) {
-    if (len <= 0) continue;
-    len = std::min(len, perimeter);
-    s = std::fmod(s, perimeter);
-    if (s < 0) s += perimeter;
-    if (s + len > perimeter) {
-      flat.emplace_back(s, perimeter);
-      flat.emplace_back(0, s + len - perimeter);
-    } else {
-      flat.emplace_back(s, s + len);
-    }
-  }
-  std::sort(flat.begin(), flat.end());
-  std::vector<std::pair<Real, Real>> out;
-  for (const auto& iv : flat) {
-    if (!out.empty() && iv.first <= out.back().second)
-      out.back().second = std::max(out.back().second, iv.second);
-    else
-      out.push_back(iv);
-  }
-  for (auto& iv : out) iv.second -= iv.first;
-  return out;
 }
 
 }  // namespace
@@ -93,6 +67,13 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
   for (auto [i, j] : AabbGrid(grown, cell).overlappingPairs()) {
     const PairNeck& n = neck(i, j);
     if (!n.overlapping) gaps.push_back(n), gapPairs.emplace_back(i, j);
+    // Where bodies touch, no air passes: a cut across each end of the contact.
+    if (n.overlapping || n.gap <= 1e-12 * lengthScale_) {
+      const Vec2 across = bodies_[static_cast<std::size_t>(j)].shape.centroid() -
+                          bodies_[static_cast<std::size_t>(i)].shape.centroid();
+      for (const NeckPoint& p : n.points)
+        contactCuts_.push_back(slitAcross(p.onFirst, p.onSecond, across, *frame_));
+    }
   }
   cells_ = std::make_unique<PoreCells>(bodies_, gaps, gapPairs, void_, *frame_, extent_);
 
@@ -302,7 +283,8 @@ std::vector<int> WaterModel::findIntruders(const Bridge& b) const {
   return out;
 }
 
-IntPaths WaterModel::clusterWater(const Distribution& d, const std::vector<int>& cluster) const {
+IntPaths WaterModel::clusterWater(const Distribution& d, const std::vector<int>& cluster,
+                                  bool inDomain) const {
   IntPaths rings, solids;
   bool inside = true;
   for (int k : cluster) {
@@ -313,7 +295,7 @@ IntPaths WaterModel::clusterWater(const Distribution& d, const std::vector<int>&
       solids.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(body)].shape.vertices()));
   }
   IntPaths water = solids.empty() ? unite(rings) : subtract(unite(rings), solids);
-  return inside ? water : intersect(water, domain_);
+  return inside || !inDomain ? water : intersect(water, domain_);
 }
 
 Real WaterModel::clusterArea(const Distribution& d, const std::vector<int>& cluster) const {
@@ -485,6 +467,7 @@ void WaterModel::fillPores(Real radius, Distribution& d) const {
     const IntPaths water = pocketAir(d, pocket, bridgeGrid, true, nullptr);
     d.area += frame_->area(domainShape_ ? intersect(water, domain_) : water);
     for (int c : members) d.filledCell[static_cast<std::size_t>(c)] = 1;
+    if (!water.empty()) joinBridgesNear(water, d);
     for (IntRegion& r : regions(water)) d.filled.push_back(std::move(r));
     // Menisci facing the filled pocket now lie inside water.
     for (std::size_t k = 0; k < d.bridges.size(); ++k)
@@ -498,6 +481,7 @@ WaterModel::Distribution WaterModel::distributeOnce(Real radius,
                                                     std::vector<Bridge> bridges) const {
   Distribution d;
   d.bridges = std::move(bridges);
+  d.joined.assign(d.bridges.size(), 0);
   clusterOverlaps(d);
   for (const auto& cluster : d.clusters) {
     const Real area = clusterArea(d, cluster);
@@ -549,7 +533,10 @@ WaterModel::Distribution WaterModel::distribute(Real radius) const {
         const int c = cells_->cellAt(frame_->toInt(d.bridges[k].acrossNeck));
         stands[k] = c >= 0 && d.filledCell[static_cast<std::size_t>(c)];
       }
-    if (std::all_of(stands.begin(), stands.end(), [](char s) { return s; })) return d;
+    if (std::all_of(stands.begin(), stands.end(), [](char s) { return s; })) {
+      closeFreeBoundary(radius, d);
+      return d;
+    }
     bridges.clear();
     for (std::size_t k = 0; k < d.bridges.size(); ++k)
       if (stands[k]) bridges.push_back(std::move(d.bridges[k]));
@@ -566,13 +553,6 @@ CapillaryResult WaterModel::evaluate(Real radius) const {
   out.waterArea = d.area;
   out.poreArea = poreArea_;
   if (poreArea_) out.saturation = (out.waterArea - d.openArea) / *poreArea_;
-  for (std::size_t k = 0; k < d.bridges.size(); ++k)
-    for (std::size_t i = 0; i < d.bridges[k].menisci.size(); ++i) {
-      if (d.fused[k][i]) continue;
-      const Meniscus& m = d.bridges[k].menisci[i];
-      out.menisci.push_back({m.centre, m.pointFirst, m.pointSecond, m.first, m.second, m.sweep});
-    }
-  out.nMenisci = static_cast<int>(out.menisci.size());
   // Clipper leaves slivers of round-off size where regions touch; they are not water.
   const Real sliver = 1e-12 * typicalSize_ * typicalSize_;
   auto addRegions = [&](const IntPaths& paths) {
@@ -597,83 +577,30 @@ CapillaryResult WaterModel::evaluate(Real radius) const {
 }
 
 void WaterModel::addForces(const Distribution& d, Real radius, CapillaryResult& out) const {
-  const Real sm = options_.surfaceTension / radius;
-  const Real ts = options_.surfaceTension;
-  std::vector<std::vector<std::pair<Real, Real>>> wet(bodies_.size());
-  for (const Bridge& b : d.bridges)
-    for (const WetStretch& w : b.wet)
-      wet[static_cast<std::size_t>(w.body)].emplace_back(w.start, w.length);
-  // Boundary inside a filled pore: clip each nearby edge, pushed a hair outwards, by the pore.
-  const Real push = 1e-9 * lengthScale_;
-  for (const IntRegion& pore : d.filled) {
-    Aabb box{frame_->toReal(pore.outer[0]), frame_->toReal(pore.outer[0])};
-    for (const auto& p : pore.outer) {
-      const Vec2 q = frame_->toReal(p);
-      box.include(q);
-    }
-    for (int b : bodyGrid_->query(box.inflated(push))) {
-      const ConvexPolygon& shape = bodies_[static_cast<std::size_t>(b)].shape;
-      for (std::size_t e = 0; e < shape.size(); ++e) {
-        const Vec2 shift = push * shape.normal(e);
-        ClipperLib::Clipper c;
-        c.AddPath(frame_->toPath({shape.vertex(e) + shift, shape.vertex(e + 1) + shift}),
-                  ClipperLib::ptSubject, false);
-        c.AddPaths(pore.paths(), ClipperLib::ptClip, true);
-        ClipperLib::PolyTree tree;
-        c.Execute(ClipperLib::ctIntersection, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-        IntPaths pieces;
-        ClipperLib::OpenPathsFromPolyTree(tree, pieces);
-        // Each piece as offsets along the edge from its start: parameters of points (which wrap
-        // to 0 at the last vertex) would turn a piece that ends there into the whole perimeter.
-        const Vec2 a = shape.vertex(e), edge = shape.vertex(e + 1) - a;
-        const Real len = edge.norm();
-        auto along = [&](const ClipperLib::IntPoint& p) {
-          return std::clamp((frame_->toReal(p) - shift - a).dot(edge) / len, Real(0), len);
-        };
-        const Real start = walks_[static_cast<std::size_t>(b)].atVertex(e);
-        for (const auto& piece : pieces) {
-          if (piece.size() < 2) continue;
-          const Real t0 = along(piece.front()), t1 = along(piece.back());
-          wet[static_cast<std::size_t>(b)].emplace_back(start + std::min(t0, t1),
-                                                        std::abs(t1 - t0));
-        }
-      }
-    }
-  }
-
-  out.bodies.resize(bodies_.size());
-  Real wetGrains = 0, perimeterGrains = 0;
+  const Real tolerance = 1e-10 * lengthScale_;
+  const WaterBoundary boundary = d.boundary ? *d.boundary
+                                            : splitWaterBoundary(finalWater(d).regions, *frame_,
+                                                                 bodies_, *bodyGrid_, tolerance);
+  const auto unbalanced =
+      addWaterForces(boundary, allMenisci(d), bodies_, radius, options_.surfaceTension,
+                     options_.contactTolerance, tolerance, out);
+  // Newton's third law, measured: net force and torque about the middle of the bodies.
+  ForceBalance& balance = out.balance;
+  const Vec2 middle = 0.5 * (extent_.lo + extent_.hi);
+  Real largest = 0;
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
-    BodyCapillaryResult& r = out.bodies[b];
-    const ConvexPolygon& shape = bodies_[b].shape;
-    r.perimeter = shape.perimeter();
-    for (auto [s, len] : mergeIntervals(wet[b], walks_[b].perimeter())) {
-      r.wettedLength += len;
-      walks_[b].forPiecesCcw(s, len, [&](std::size_t e, const Vec2& p, const Vec2& q) {
-        const Vec2 f = sm * (q - p).norm() * shape.normal(e);
-        r.wettedPieces.emplace_back(p, q);
-        r.forceSuction += f;
-        r.torque += cross(0.5 * (p + q) - shape.centroid(), f);
-      });
-    }
-    if (!bodies_[b].wall) wetGrains += r.wettedLength, perimeterGrains += r.perimeter;
+    const BodyCapillaryResult& r = out.bodies[b];
+    balance.netForce += r.force;
+    balance.netTorque += r.torque + cross(bodies_[b].shape.centroid() - middle, r.force);
+    largest = std::max(largest, r.force.norm());
   }
-  for (const MeniscusResult& m : out.menisci) {
-    // Tension pulls each contact line along the meniscus, into it: the arc leaves point1
-    // clockwise about the centre and arrives at point2.
-    const Vec2 f1 = ts * perpRight(m.point1 - m.centre) / radius;
-    const Vec2 f2 = ts * perpLeft(m.point2 - m.centre) / radius;
-    auto add = [&](int body, const Vec2& at, const Vec2& f) {
-      BodyCapillaryResult& r = out.bodies[static_cast<std::size_t>(body)];
-      r.forceTension += f;
-      r.torque += cross(at - bodies_[static_cast<std::size_t>(body)].shape.centroid(), f);
-      ++r.nContactLines;
-    };
-    add(m.body1, m.point1, f1);
-    add(m.body2, m.point2, f2);
+  balance.closedChains = static_cast<int>(unbalanced.size());
+  if (largest > 0) {
+    balance.relativeForce = balance.netForce.norm() / largest;
+    balance.relativeTorque = std::abs(balance.netTorque) / (largest * typicalSize_);
+    for (const auto& u : unbalanced)
+      balance.closureForce = std::max(balance.closureForce, u.change / largest);
   }
-  for (auto& r : out.bodies) r.force = r.forceSuction + r.forceTension;
-  out.chi = perimeterGrains > 0 ? wetGrains / perimeterGrains : 0;
 }
 
 }  // namespace capnmm

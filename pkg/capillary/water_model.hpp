@@ -11,7 +11,12 @@
 //  5. pores: the pore cells (PoreCells) joined by open throats form air pockets; a pocket that
 //     no surviving meniscus borders and that no air disk of radius r fits in is filled; air
 //     bubbles enclosed by fused menisci inside a pocket that still holds open air stay air;
-//  6. forces: suction on each wetted boundary stretch, tension at each surviving contact line.
+//  6. the free boundary closed (water_merge.cpp): where the water's free boundary still runs
+//     over arcs that meet at cusps, one meniscus between its end bodies replaces them, water on
+//     one body alone drains, air that meets one body alone or that no air disk of radius r
+//     reaches fills;
+//  7. forces (water_forces.hpp): from the boundary of the final water alone, suction on every
+//     wetted piece, tension at both ends of every free piece; they balance (doc/theory.md §6).
 #pragma once
 
 #include <memory>
@@ -21,6 +26,7 @@
 #include "capillary/meniscus_search.hpp"
 #include "capillary/pore_cells.hpp"
 #include "capillary/region_ops.hpp"
+#include "capillary/water_boundary.hpp"
 
 namespace capnmm {
 
@@ -48,6 +54,10 @@ class WaterModel {
     Real openArea = 0;              ///< of it, outside the enclosed pore space
     std::vector<IntRegion> filled;  ///< filled air pockets
     std::vector<char> filledCell;   ///< per pore cell: filled with water
+    std::vector<Meniscus> merged;   ///< menisci that replaced crossed ones (closeFreeBoundary)
+    IntPaths drained;               ///< water taken out again (closeFreeBoundary)
+    std::vector<char> joined;       ///< per bridge: water added next to it (closeFreeBoundary)
+    std::optional<WaterBoundary> boundary;  ///< of the final water, once closeFreeBoundary has it
     /// Bridge polygons, built on first use: fine for areas and output, coarse for pockets.
     mutable std::vector<Ring> fineRings, coarseRings;
   };
@@ -64,7 +74,10 @@ class WaterModel {
   std::vector<Bridge> findBridges(Real radius) const;
   void clusterOverlaps(Distribution& d) const;
   Real clusterArea(const Distribution& d, const std::vector<int>& cluster) const;
-  IntPaths clusterWater(const Distribution& d, const std::vector<int>& cluster) const;
+  /// A cluster's water: the union of its bridges less the bodies that intrude, clipped to the
+  /// domain if `inDomain`.
+  IntPaths clusterWater(const Distribution& d, const std::vector<int>& cluster,
+                        bool inDomain = true) const;
   /// Bodies other than its own two that reach into a bridge's region.
   std::vector<int> findIntruders(const Bridge& b) const;
   /// Cells whose air is one pocket (joined by throats no bridge closes).
@@ -89,6 +102,52 @@ class WaterModel {
   bool diskClearOfBridges(const Vec2& o, Real radius, const Distribution& d,
                           const AabbGrid& bridgeGrid, int skip) const;
   bool insideDomain(const Ring& ring) const;
+  /// True if the cluster is one bridge that nothing else touches: it is its own water region.
+  bool standsAlone(const Distribution& d, const std::vector<int>& cluster) const;
+  /// Every water region, whole (not clipped to the domain), on the frame's grid.
+  struct FinalWater {
+    std::vector<IntRegion> regions;
+    IntPaths paths;  ///< the same water as paths (bridges that stand alone not united)
+  };
+  FinalWater finalWater(const Distribution& d) const;
+  /// Marks the bridges near some added water as no longer standing alone.
+  void joinBridgesNear(const IntPaths& region, Distribution& d) const;
+  /// Adds a region to the water (fills it) or takes it out (drains it), with its area.
+  void changeWater(const IntPaths& region, bool adds, Distribution& d) const;
+  /// The menisci of every bridge and the merged ones.
+  std::vector<Meniscus> allMenisci(const Distribution& d) const;
+  /// Of some water, the part inside the cells that bodies enclose [m^2].
+  Real enclosedArea(const IntPaths& water) const;
+  /// Water added or drained where a free chain over crossed arcs is closed by one meniscus.
+  struct WaterChange {
+    std::optional<Meniscus> meniscus;  ///< the new meniscus (none: the chain's region goes)
+    IntPaths region;                   ///< the water added or drained
+    bool adds = true;                  ///< the region fills (air beside the chain) or drains
+    Real area = 0;                     ///< of the region between old and new boundary [m^2]
+  };
+  /// Boundary parameter of a point on a body's boundary [m].
+  Real boundaryParameter(int body, const Vec2& p) const;
+  /// Appends the vertices strictly between two boundary parameters of a body.
+  void appendWalk(Ring& ring, int body, Real from, Real to, bool clockwise) const;
+  /// The region a ring closes beside a chain, if it is simple and holds no body but a and b.
+  std::optional<WaterChange> checkedChange(const Ring& ring, int a, int b,
+                                           const IntPaths& water) const;
+  /// The meniscus from the chain's first body to its last that replaces it.
+  std::optional<WaterChange> mergeChain(const FreeChain& chain,
+                                        const std::vector<const Meniscus*>& known,
+                                        const IntPaths& water, Real radius) const;
+  /// A chain from a body back to it: the water it closes drains, or the air fills.
+  std::optional<WaterChange> singleBodyChange(const FreeChain& chain, const IntPaths& water) const;
+  /// Of some air, the part that air disks of radius r (meeting each body at its contact angle)
+  /// reach without entering the water.
+  IntPaths reachedAir(const IntPaths& air, const IntPaths& water, Real radius) const;
+  /// Fills the air beside the chains that no air disk of radius r reaches (as a pocket without
+  /// room for one fills); true if some was filled.
+  bool fillAirWithoutDisk(const std::vector<const FreeChain*>& chains, const IntPaths& water,
+                          Real radius, Distribution& d) const;
+  /// Stage 6: closes every free chain over crossed arcs by one meniscus (or drains or fills
+  /// what a chain from a body back to itself closes), until every free chain is a meniscus.
+  void closeFreeBoundary(Real radius, Distribution& d) const;
   void addForces(const Distribution& d, Real radius, CapillaryResult& out) const;
 
   const std::vector<CapillaryBody>& bodies_;
@@ -101,6 +160,7 @@ class WaterModel {
   Aabb extent_;
   std::unique_ptr<IntegerFrame> frame_;
   IntPaths domain_, void_;
+  IntPaths contactCuts_;  ///< slits across the ends of every contact: air does not pass there
   std::unique_ptr<ConvexPolygon> domainShape_;
   std::unique_ptr<PoreCells> cells_;
   std::optional<Real> poreArea_;

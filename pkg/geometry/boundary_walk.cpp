@@ -40,20 +40,4 @@ std::vector<std::size_t> BoundaryWalk::verticesClockwise(Real from, Real to) con
   return out;
 }
 
-std::size_t BoundaryWalk::edgeAt(Real s) const {
-  s = std::fmod(s, perimeter_);
-  if (s < 0) s += perimeter_;
-  const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
-  return static_cast<std::size_t>(std::max<long>(0, (it - cumulative_.begin()) - 1));
-}
-
-Vec2 BoundaryWalk::pointAt(Real s) const {
-  const std::size_t e = edgeAt(s);
-  Real local = std::fmod(s, perimeter_);
-  if (local < 0) local += perimeter_;
-  local -= cumulative_[e];
-  const Vec2 a = shape_->vertex(e), b = shape_->vertex(e + 1);
-  return a + (b - a) * (local / (b - a).norm());
-}
-
 }  // namespace capnmm

@@ -24,39 +24,11 @@ class BoundaryWalk {
   Real ccwDistance(Real from, Real to) const;
   /// Vertices strictly between `from` and `to`, walking clockwise from `from`.
   std::vector<std::size_t> verticesClockwise(Real from, Real to) const;
-  /// Boundary pieces between parameters walking anticlockwise: calls visit(edge, p, q).
-  template <class Visit>
-  void forPiecesCcw(Real from, Real length, Visit visit) const;
-  /// Point at parameter s.
-  Vec2 pointAt(Real s) const;
-  /// Edge containing parameter s.
-  std::size_t edgeAt(Real s) const;
 
  private:
   const ConvexPolygon* shape_;
   std::vector<Real> cumulative_;
   Real perimeter_ = 0;
 };
-
-template <class Visit>
-void BoundaryWalk::forPiecesCcw(Real from, Real length, Visit visit) const {
-  Real s = from, left = length;
-  std::size_t edge = edgeAt(s);
-  const std::size_t n = cumulative_.size();
-  while (left > 0) {
-    const Real edgeEnd = (edge + 1 == n) ? perimeter_ : cumulative_[edge + 1];
-    Real local = s - cumulative_[edge];
-    if (local < 0) local += perimeter_;
-    const Real edgeLength = edgeEnd - cumulative_[edge];
-    const Real take = std::min(left, edgeLength - local);
-    const Vec2 a = shape_->vertex(edge), b = shape_->vertex(edge + 1);
-    const Vec2 dir = (b - a) / edgeLength;
-    if (take > 0) visit(edge, a + local * dir, a + (local + take) * dir);
-    left -= take;
-    s = edgeEnd;
-    edge = (edge + 1) % n;
-    if (edge == 0) s = 0;
-  }
-}
 
 }  // namespace capnmm

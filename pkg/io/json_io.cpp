@@ -310,6 +310,13 @@ ojson capillaryResultToJson(const CapillaryResult& r) {
     water.push_back({{"outer", ring(w.outer, f + "outer")}, {"holes", std::move(holes)}});
   }
   out["water"] = std::move(water);
+  const ForceBalance& b = r.balance;
+  out["balance"] = {{"net_force", point(b.netForce, "balance.net_force")},
+                    {"net_torque", finite(b.netTorque, "balance.net_torque")},
+                    {"relative_force", finite(b.relativeForce, "balance.relative_force")},
+                    {"relative_torque", finite(b.relativeTorque, "balance.relative_torque")},
+                    {"closed_chains", b.closedChains},
+                    {"closure_force", finite(b.closureForce, "balance.closure_force")}};
   return out;
 }
 
@@ -366,6 +373,18 @@ CapillaryResult capillaryResultFromJson(const json& doc) {
       out.holes.push_back(readPoints(holes[k], element(member(p, "holes"), k)));
     r.water.push_back(std::move(out));
   }
+  const json& balance = required(doc, "", "balance");
+  requireObject(balance, "balance");
+  ForceBalance& b = r.balance;
+  b.netForce = readPoint(required(balance, "balance", "net_force"), "balance.net_force");
+  b.netTorque = readNumber(required(balance, "balance", "net_torque"), "balance.net_torque");
+  b.relativeForce =
+      readNumber(required(balance, "balance", "relative_force"), "balance.relative_force");
+  b.relativeTorque =
+      readNumber(required(balance, "balance", "relative_torque"), "balance.relative_torque");
+  b.closedChains = readInt(required(balance, "balance", "closed_chains"), "balance.closed_chains");
+  b.closureForce =
+      readNumber(required(balance, "balance", "closure_force"), "balance.closure_force");
   return r;
 }
 

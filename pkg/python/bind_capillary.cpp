@@ -171,6 +171,40 @@ void bindResults(py::module_& m) {
       .def_readonly("torque", &BodyCapillaryResult::torque)
       .def_readonly("nContactLines", &BodyCapillaryResult::nContactLines);
 
+  py::class_<CapillaryLoad>(m, "CapillaryLoad",
+                            "One capillary force on a body, where it acts (suction resultant of a "
+                            "wetted piece at its middle, or tension at a contact line).")
+      .def_readonly("body", &CapillaryLoad::body, "body index")
+      .def_property_readonly(
+          "point", [](const CapillaryLoad& l) { return vecToArray(l.point); }, "where it acts [m]")
+      .def_property_readonly(
+          "force", [](const CapillaryLoad& l) { return vecToArray(l.force); }, "[N/m]");
+
+  py::class_<ForceBalance>(m, "ForceBalance",
+                           "Newton's third law of the water's forces, measured (doc/theory.md §6).")
+      .def_property_readonly(
+          "netForce", [](const ForceBalance& b) { return vecToArray(b.netForce); },
+          "sum of the capillary forces on all bodies [N/m]")
+      .def_readonly("netTorque", &ForceBalance::netTorque,
+                    "sum of their torques about the centre of the bodies' box [N m/m]")
+      .def_readonly("relativeForce", &ForceBalance::relativeForce,
+                    "|netForce| / largest body force [-]")
+      .def_readonly("relativeTorque", &ForceBalance::relativeTorque,
+                    "|netTorque| / (largest body force x median body size) [-]")
+      .def_readonly("closedChains", &ForceBalance::closedChains,
+                    "free water boundary pieces that are no meniscus of radius r, closed by "
+                    "forces at their contact lines [-]")
+      .def_readonly("closureForce", &ForceBalance::closureForce,
+                    "largest change those closing forces made at a contact line / largest body "
+                    "force [-]")
+      .def("__repr__", [](const ForceBalance& b) {
+        std::ostringstream os;
+        os << "ForceBalance(relativeForce=" << b.relativeForce
+           << ", relativeTorque=" << b.relativeTorque << ", closedChains=" << b.closedChains
+           << ", closureForce=" << b.closureForce << ")";
+        return os.str();
+      });
+
   py::class_<CapillaryResult>(m, "CapillaryResult", "What a capillary solve returns (SI units).")
       .def_readonly("radius", &CapillaryResult::radius, "meniscus radius r [m]")
       .def_readonly("suction", &CapillaryResult::suction, "matric suction Sm [Pa]")
@@ -188,6 +222,10 @@ void bindResults(py::module_& m) {
       .def_readonly("bodies", &CapillaryResult::bodies, "list of BodyCapillaryResult")
       .def_readonly("menisci", &CapillaryResult::menisci, "list of MeniscusResult")
       .def_readonly("water", &CapillaryResult::water, "list of WaterPolygon")
+      .def_readonly("loads", &CapillaryResult::loads,
+                    "list of CapillaryLoad: every force of the water, where it acts")
+      .def_readonly("balance", &CapillaryResult::balance,
+                    "ForceBalance: net force and torque of the water on all bodies")
       // Per-body columns as numpy arrays.
       .def_property_readonly("wettedLength",
                              [](const CapillaryResult& r) {

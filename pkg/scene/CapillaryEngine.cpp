@@ -2,6 +2,7 @@
 #include "scene/CapillaryEngine.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -29,27 +30,11 @@ void CapillaryEngine::validate() const {
                      relativeContactTolerance, ")");
 }
 
-std::vector<BoundaryLoad> CapillaryEngine::loadsOf(const CapillaryResult& r, const Scene& scene,
-                                                   Real ts) {
+std::vector<BoundaryLoad> CapillaryEngine::loadsOf(const CapillaryResult& r, const Scene& scene) {
   std::vector<BoundaryLoad> loads;
-  for (std::size_t b = 0; b < r.bodies.size(); ++b) {
-    const Body& body = *scene.bodies()[b];
-    const Vec2 centre = 0.5 * (body.bound().lo + body.bound().hi);
-    for (const auto& [p, q] : r.bodies[b].wettedPieces) {
-      // Outward normal of an anticlockwise piece: its direction turned clockwise.
-      const Vec2 d = q - p;
-      Vec2 n = perpRight(d).normalized();
-      if (n.dot(0.5 * (p + q) - centre) < 0) n = -n;
-      loads.push_back(boundaryLoadAt(body, 0.5 * (p + q), r.suction * d.norm() * n));
-    }
-  }
-  for (const MeniscusResult& m : r.menisci) {
-    // Tension pulls each contact line along the meniscus, into it (as the solver's forces).
-    const Vec2 f1 = ts * perpRight(m.point1 - m.centre) / r.radius;
-    const Vec2 f2 = ts * perpLeft(m.point2 - m.centre) / r.radius;
-    loads.push_back(boundaryLoadAt(scene.body(m.body1), m.point1, f1));
-    loads.push_back(boundaryLoadAt(scene.body(m.body2), m.point2, f2));
-  }
+  loads.reserve(r.loads.size());
+  for (const CapillaryLoad& l : r.loads)
+    loads.push_back(boundaryLoadAt(scene.body(l.body), l.point, l.force));
   return loads;
 }
 
@@ -77,7 +62,9 @@ void CapillaryEngine::update(const Scene& scene) {
     result_ = solver.solveWaterArea(waterArea,
                                     result_ ? std::optional<Real>(result_->radius) : guessRadius);
   if (waterArea == 0 && conserveWater) waterArea = result_->waterArea, radius = suction = 0;
-  loads_ = loadsOf(*result_, scene, options.surfaceTension);
+  // Newton's third law holds for every water configuration (doc/theory.md §6).
+  assert(result_->balance.relativeForce < 1e-8 && result_->balance.relativeTorque < 1e-8);
+  loads_ = loadsOf(*result_, scene);
   lastUpdate_ = scene.iter;
   ++updates_;
 }

@@ -56,9 +56,8 @@ class CapillaryEngine : public Engine {
   void restore(std::optional<CapillaryResult> result, std::vector<BoundaryLoad> loads,
                long lastUpdate, long updates);
 
-  /// The loads of a solve on the scene's current bodies.
-  static std::vector<BoundaryLoad> loadsOf(const CapillaryResult& result, const Scene& scene,
-                                           Real surfaceTension);
+  /// The loads of a solve (CapillaryResult::loads) on the scene's current bodies.
+  static std::vector<BoundaryLoad> loadsOf(const CapillaryResult& result, const Scene& scene);
 
  private:
   void validate() const;

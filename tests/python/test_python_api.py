@@ -200,3 +200,30 @@ def test_threads_round_trip_and_refuse_less_than_one():
         assert capnmm.threads() == 3
     finally:
         capnmm.setThreads(before)
+
+
+def test_balance_reports_newtons_third_law_and_loads_sum_to_the_forces():
+    # The bay of doc/theory.md Figure 4 at r = 0.5, where crossed menisci used to leave 30 % of
+    # the largest grain force unbalanced: the result measures its own balance, in Python and in
+    # the CLI's JSON, and its loads add up to each body's force and torque.
+    bay = [capnmm.regularPolygon((-1.9, 0), 0.9, 10), capnmm.regularPolygon((0, 0), 1.0, 12),
+           capnmm.regularPolygon((0, 2.1), 1.1, 8)]
+    res = solve_capillary(bay, radius=0.5)
+    b = res.balance
+    largest = np.linalg.norm(res.force, axis=1).max()
+    assert b.netForce.shape == (2,)
+    assert np.linalg.norm(b.netForce) == pytest.approx(np.linalg.norm(res.force.sum(axis=0)),
+                                                       abs=1e-15 * largest)
+    assert b.relativeForce < 1e-10 and b.relativeTorque < 1e-10
+    assert b.closedChains == 0 and b.closureForce == 0
+    for i, body in enumerate(res.bodies):
+        loads = [l for l in res.loads if l.body == i]
+        total = sum((l.force for l in loads), np.zeros(2))
+        assert np.allclose(total, body.force, rtol=0, atol=1e-12 * largest)
+        centroid = np.asarray(bay[i].vertices, float).mean(axis=0)  # regular: vertex mean
+        torque = sum(np.cross(l.point - centroid, l.force) for l in loads)
+        assert torque == pytest.approx(body.torque, abs=1e-12 * largest)
+    data = __import__("json").loads(res.toJson())
+    assert set(data["balance"]) == {"net_force", "net_torque", "relative_force",
+                                    "relative_torque", "closed_chains", "closure_force"}
+    assert data["balance"]["relative_force"] == b.relativeForce

@@ -50,6 +50,14 @@ inline std::vector<CapillaryBody> triangleCluster(Real R, int n, Real theta) {
   return b;
 }
 
+/// The bay of doc/theory.md Figure 4: grains 0-1 and 1-2 nearly touch; 0 and 2 leave a gap
+/// that opens the pore between the three.
+inline std::vector<CapillaryBody> bay() {
+  return {polygonBody(reference::regularPolygon(Vec2(-1.9, 0), 0.9, 10), 0, "grain 0"),
+          polygonBody(reference::regularPolygon(Vec2(0, 0), 1.0, 12), 0, "grain 1"),
+          polygonBody(reference::regularPolygon(Vec2(0, 2.1), 1.1, 8), 0, "grain 2")};
+}
+
 /// Two plates [0, length] x [-thickness, 0] and [0, length] x [h, h + thickness].
 inline std::vector<CapillaryBody> parallelPlates(Real h, Real length, Real thickness, Real theta1,
                                                  Real theta2) {

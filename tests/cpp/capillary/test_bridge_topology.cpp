@@ -24,18 +24,11 @@ TEST(BridgeTopology, GapBridgeAppearsOnlyOnceItsMenisciStopCrossing) {
   EXPECT_GT(solver.waterAreaAt(1.01 * onset), 0);
 }
 
-std::vector<CapillaryBody> bay() {
-  // Grains 0-1 and 1-2 nearly touch; 0 and 2 leave a gap that opens the pore between the three.
-  return {scene::polygonBody(reference::regularPolygon(Vec2(-1.9, 0), 0.9, 10), 0, "grain 0"),
-          scene::polygonBody(reference::regularPolygon(Vec2(0, 0), 1.0, 12), 0, "grain 1"),
-          scene::polygonBody(reference::regularPolygon(Vec2(0, 2.1), 1.1, 8), 0, "grain 2")};
-}
-
 TEST(BridgeTopology, BayClosedByASpanningMeniscusFillsAndBalances) {
   // From r = 0.527 the 0-2 meniscus spans the mouth of the bay (its twin would cross it), the
   // pocket behind it holds no air disk of radius r and fills. The water is then bounded by
   // surviving menisci only, so the forces on the three grains sum to zero.
-  const CapillarySolver solver(bay(), CapillaryOptions{});
+  const CapillarySolver solver(scene::bay(), CapillaryOptions{});
   for (Real r : {0.55, 0.6}) {
     const CapillaryResult res = solver.solveRadius(r);
     Vec2 sum(0, 0);
@@ -81,7 +74,7 @@ TEST(BridgeTopology, PocketClosedByNonWettingWallsStaysAir) {
 TEST(BridgeTopology, SaturationOfAnOpenClusterCountsOnlyTheEnclosedPore) {
   // No domain: the pore space is the bay the grains and their 0-2 throat enclose. Once it is
   // full, water outside the mouth must not push Sr above 1.
-  const CapillarySolver solver(bay(), CapillaryOptions{});
+  const CapillarySolver solver(scene::bay(), CapillaryOptions{});
   for (Real r : {0.6, 0.8, 1.2}) {
     const CapillaryResult res = solver.solveRadius(r);
     ASSERT_TRUE(res.saturation.has_value());

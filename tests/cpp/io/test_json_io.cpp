@@ -183,6 +183,12 @@ CapillaryResult sampleResult() {
   b.nContactLines = 1;
   r.bodies = {b, b};
   r.bodies[1].torque = 0;
+  r.balance.netForce = Vec2(1.0 / 3.0 * 1e-14, -2e-15);
+  r.balance.netTorque = 1.0 / 7.0 * 1e-19;
+  r.balance.relativeForce = 1.0 / 3.0 * 1e-13;
+  r.balance.relativeTorque = 2.5e-12;
+  r.balance.closedChains = 2;
+  r.balance.closureForce = 1.0 / 9.0;
   MeniscusResult m;
   m.centre = Vec2(1e-3, 1.2e-3);
   m.point1 = Vec2(0.9e-3, 1e-3);
@@ -201,9 +207,13 @@ CapillaryResult sampleResult() {
 TEST(JsonResult, HasTheDocumentedKeys) {
   const nlohmann::json j = capillaryResultToJson(sampleResult());
   for (const char* key : {"radius", "suction", "water_area", "pore_area", "saturation", "n_menisci",
-                          "chi", "iterations", "area_matched", "bodies", "menisci", "water"})
+                          "chi", "iterations", "area_matched", "bodies", "menisci", "water",
+                          "balance"})
     EXPECT_TRUE(j.contains(key)) << key;
-  EXPECT_EQ(j.size(), 12u);
+  EXPECT_EQ(j.size(), 13u);
+  for (const char* key : {"net_force", "net_torque", "relative_force", "relative_torque",
+                          "closed_chains", "closure_force"})
+    EXPECT_TRUE(j["balance"].contains(key)) << key;
   for (const char* key : {"wetted_length", "perimeter", "force", "force_suction", "force_tension",
                           "torque", "n_contact_lines"})
     EXPECT_TRUE(j["bodies"][0].contains(key)) << key;
@@ -232,6 +242,12 @@ TEST(JsonResult, RoundTripIsExact) {
   EXPECT_EQ(b.chi, a.chi);
   EXPECT_EQ(b.iterations, a.iterations);
   EXPECT_EQ(b.areaMatched, a.areaMatched);
+  EXPECT_EQ(b.balance.netForce, a.balance.netForce);
+  EXPECT_EQ(b.balance.netTorque, a.balance.netTorque);
+  EXPECT_EQ(b.balance.relativeForce, a.balance.relativeForce);
+  EXPECT_EQ(b.balance.relativeTorque, a.balance.relativeTorque);
+  EXPECT_EQ(b.balance.closedChains, a.balance.closedChains);
+  EXPECT_EQ(b.balance.closureForce, a.balance.closureForce);
   ASSERT_EQ(b.bodies.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_EQ(b.bodies[i].wettedLength, a.bodies[i].wettedLength);
