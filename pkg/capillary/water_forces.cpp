@@ -32,7 +32,7 @@ std::optional<Meniscus> matchingMeniscus(const FreeChain& chain,
       return *m;
   const Vec2 chord = b - a;
   const Real half = 0.5 * chord.norm();
-  if (!(half > 0) || half > radius) return std::nullopt;
+  if (chain.points.size() < 3 || !(half > 0) || half > radius) return std::nullopt;
   const Vec2 mid = 0.5 * (a + b);
   const Vec2 offset = perpRight(chord).normalized() * std::sqrt(radius * radius - half * half);
   for (const Vec2& centre : {Vec2(mid + offset), Vec2(mid - offset)}) {
@@ -70,18 +70,13 @@ std::pair<Vec2, Vec2> closingForces(const FreeChain& chain, Real sm, Real ts) {
   return {fa, fb};
 }
 
-// A chain of round-off length, or a short hop between two bodies closer than `band` there.
-bool closesContact(const FreeChain& chain, const std::vector<CapillaryBody>& bodies, Real band) {
+// A chain no longer than a few widths of the contact band: the hop across the band where a half
+// bridge ends at a contact (or a round-off detour), not an interface.
+bool closesContact(const FreeChain& chain, Real band) {
   Real length = 0;
   for (std::size_t i = 1; i < chain.points.size(); ++i)
     length += (chain.points[i] - chain.points[i - 1]).norm();
-  if (length <= band) return true;
-  if (chain.startBody == chain.endBody || chain.points.size() > 3 || length > 4 * band)
-    return false;
-  const auto& first = bodies[static_cast<std::size_t>(chain.startBody)].shape;
-  const auto& second = bodies[static_cast<std::size_t>(chain.endBody)].shape;
-  return std::abs(second.signedDistance(chain.points.front())) <= band &&
-         std::abs(first.signedDistance(chain.points.back())) <= band;
+  return length <= 4 * band;
 }
 
 }  // namespace
@@ -121,7 +116,7 @@ std::vector<UnbalancedChain> addWaterForces(const WaterBoundary& boundary,
     const Vec2& b = chain.points.back();
     if ((b - a).norm() <= 4 * tolerance && chain.startBody == chain.endBody)
       continue;  // air touching one body at a point: its pressure sums to nothing there
-    if (closesContact(chain, bodies, 2 * contactTolerance + 4 * tolerance)) {
+    if (closesContact(chain, 2 * contactTolerance + 4 * tolerance)) {
       // Across the band where two bodies touch, or a detour of round-off size along one: its
       // suction goes half to each end.
       const Vec2 f = 0.5 * sm * perpLeft(b - a);

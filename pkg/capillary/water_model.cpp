@@ -64,6 +64,7 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
   for (const auto& b : boxes) grown.push_back(b.inflated(0.5 * cell));
   std::vector<PairNeck> gaps;
   std::vector<std::pair<int, int>> gapPairs;
+  IntPaths zones;
   for (auto [i, j] : AabbGrid(grown, cell).overlappingPairs()) {
     const PairNeck& n = neck(i, j);
     if (!n.overlapping) gaps.push_back(n), gapPairs.emplace_back(i, j);
@@ -74,7 +75,10 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
       for (const NeckPoint& p : n.points)
         contactCuts_.push_back(slitAcross(p.onFirst, p.onSecond, across, *frame_));
     }
+    if (n.overlapping && n.points.size() == 2) zones.push_back(contactZone(i, j, n));
   }
+  // The band between faces closer than the contact tolerance is neither water nor air.
+  if (!zones.empty()) void_ = subtract(void_, unite(zones));
   cells_ = std::make_unique<PoreCells>(bodies_, gaps, gapPairs, void_, *frame_, extent_);
 
   if (options_.poreArea) {
@@ -94,6 +98,24 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
         openingThroats_.push_back(pairKey(t.first, t.second));
     std::sort(openingThroats_.begin(), openingThroats_.end());
   }
+}
+
+ClipperLib::Path WaterModel::contactZone(int i, int j, const PairNeck& n) const {
+  // Between the two ends of the contact: along i's boundary the short way, back along j's.
+  const NeckPoint& a = n.points[0];
+  const NeckPoint& b = n.points[1];
+  const BoundaryWalk& wi = walks_[static_cast<std::size_t>(i)];
+  const BoundaryWalk& wj = walks_[static_cast<std::size_t>(j)];
+  Ring ring = {a.onFirst};
+  appendWalk(ring, i, a.sFirst, b.sFirst,
+             wi.ccwDistance(b.sFirst, a.sFirst) < wi.ccwDistance(a.sFirst, b.sFirst));
+  ring.push_back(b.onFirst);
+  ring.push_back(b.onSecond);
+  appendWalk(ring, j, b.sSecond, a.sSecond,
+             wj.ccwDistance(a.sSecond, b.sSecond) < wj.ccwDistance(b.sSecond, a.sSecond));
+  ring.push_back(a.onSecond);
+  if (signedArea(ring) < 0) std::reverse(ring.begin(), ring.end());
+  return frame_->toPath(ring);
 }
 
 long long WaterModel::pairKey(int i, int j) const {

@@ -68,6 +68,9 @@ class WaterModel {
   /// Of a cluster's water, the part inside the cells that bodies enclose [m^2].
   Real enclosedPart(const Distribution& d, const std::vector<int>& cluster, Real area,
                     Real radius) const;
+  /// The band between two bodies that touch within the contact tolerance (from one end of the
+  /// contact to the other), on the frame's grid.
+  ClipperLib::Path contactZone(int i, int j, const PairNeck& n) const;
   /// Key of an unordered body pair.
   long long pairKey(int i, int j) const;
   const PairNeck& neck(int i, int j) const;

@@ -79,7 +79,10 @@ TEST(ContactTolerance, FacesOnNeighboursAndWallsStayDryInAFilledPore) {
       const Real wet = res.bodies[b].wettedLength;
       EXPECT_LE(wet, freeLength[b] + 1e-9 * res.bodies[b].perimeter)
           << "body " << b << ", r = " << r;
-      EXPECT_GT(wet, (1 - 1e-7) * freeLength[b]) << "body " << b << ", r = " << r;
+      // The band within the tolerance is no water: a free face loses up to the tolerance at
+      // each end where it meets a contact.
+      EXPECT_GT(wet, freeLength[b] - 4 * touching.contactTolerance)
+          << "body " << b << ", r = " << r;
     }
   }
 }
