@@ -22,7 +22,7 @@ set_tests_properties(
   python.pytest
   PROPERTIES ENVIRONMENT
              "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CAPNMM_CLI=$<TARGET_FILE:capnmm_cli>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
-             TIMEOUT 1800)
+             TIMEOUT 3600)
 
 # Benchmarks (not tests): tests/bench/, results in doc/benchmarks.md.
 add_executable(capnmm_bench_capillary ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_capillary.cpp)

@@ -45,8 +45,10 @@ WaterModel::FinalWater WaterModel::finalWater(const Distribution& d) const {
   IntPaths rest;
   for (const auto& cluster : d.clusters) {
     if (standsAlone(d, cluster)) {
-      out.regions.push_back({frame_->toPath(fineRing(d, cluster.front())), {}});
-      out.paths.push_back(out.regions.back().outer);
+      // A half bridge's arc may bulge across its neck, and its ring cross itself.
+      const IntPaths water = unite({frame_->toPath(fineRing(d, cluster.front()))});
+      for (IntRegion& r : regions(water)) out.regions.push_back(std::move(r));
+      out.paths.insert(out.paths.end(), water.begin(), water.end());
     } else {
       for (auto& p : clusterWater(d, cluster, false)) rest.push_back(std::move(p));
     }
@@ -54,8 +56,12 @@ WaterModel::FinalWater WaterModel::finalWater(const Distribution& d) const {
   for (const IntRegion& pocket : d.filled)
     for (auto& p : pocket.paths()) rest.push_back(std::move(p));
   if (rest.empty()) return out;
-  rest = closeGaps(unite(rest), 2 * kThroatSlitHalfWidth);
-  if (!d.drained.empty()) rest = subtract(rest, d.drained);
+  // No water inside a body (the closing, or a region meeting a body along a contact, must not
+  // leave any there).
+  IntPaths taken = d.drained;
+  for (int k : bodyGrid_->query(frame_->box(rest)))
+    taken.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(k)].shape.vertices()));
+  rest = subtract(closeGaps(unite(rest), 2 * kThroatSlitHalfWidth), taken);
   for (IntRegion& r : regions(rest)) out.regions.push_back(std::move(r));
   out.paths.insert(out.paths.end(), rest.begin(), rest.end());
   return out;
@@ -120,7 +126,7 @@ void WaterModel::appendWalk(Ring& ring, int body, Real from, Real to, bool clock
   }
 }
 
-std::optional<WaterModel::WaterChange> WaterModel::checkedChange(const Ring& ring, int a, int b,
+std::optional<WaterModel::WaterChange> WaterModel::checkedChange(const Ring& ring,
                                                                  const IntPaths& water) const {
   // Left of the chain (the ring anticlockwise) is water to drain, right of it air to fill.
   const Real signed_ = signedArea(ring);
@@ -133,8 +139,7 @@ std::optional<WaterModel::WaterChange> WaterModel::checkedChange(const Ring& rin
   for (const Vec2& p : ring) box.include(p);
   IntPaths solids;
   for (int k : bodyGrid_->query(box))
-    if (k != a && k != b)
-      solids.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(k)].shape.vertices()));
+    solids.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(k)].shape.vertices()));
   if (!solids.empty() && frame_->area(intersect(whole, solids)) > 1e-9 * area) return std::nullopt;
   WaterChange change;
   change.adds = signed_ < 0;
@@ -190,7 +195,7 @@ std::optional<WaterModel::WaterChange> WaterModel::mergeChain(
     ring.insert(ring.end(), arc.rbegin(), arc.rend());
     ring.push_back(m.pointFirst);
     appendWalk(ring, a, m.sFirst, from->sFirst, !fillsA);
-    auto change = checkedChange(ring, a, b, water);
+    auto change = checkedChange(ring, water);
     if (!change || change->adds != fillsA || (best && change->area >= best->area)) continue;
     change->meniscus = m;
     best = std::move(change);
@@ -212,7 +217,7 @@ std::optional<WaterModel::WaterChange> WaterModel::singleBodyChange(const FreeCh
     Ring ring = chain.points;
     appendWalk(ring, a, sB, sA, clockwise);
     if (insideRing(ring, centroid)) continue;
-    auto change = checkedChange(ring, a, a, water);
+    auto change = checkedChange(ring, water);
     if (change && (!best || change->area < best->area)) best = std::move(change);
   }
   return best;

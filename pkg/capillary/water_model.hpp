@@ -132,9 +132,8 @@ class WaterModel {
   Real boundaryParameter(int body, const Vec2& p) const;
   /// Appends the vertices strictly between two boundary parameters of a body.
   void appendWalk(Ring& ring, int body, Real from, Real to, bool clockwise) const;
-  /// The region a ring closes beside a chain, if it is simple and holds no body but a and b.
-  std::optional<WaterChange> checkedChange(const Ring& ring, int a, int b,
-                                           const IntPaths& water) const;
+  /// The region a ring closes beside a chain, if it is simple and overlaps no body.
+  std::optional<WaterChange> checkedChange(const Ring& ring, const IntPaths& water) const;
   /// The meniscus from the chain's first body to its last that replaces it.
   std::optional<WaterChange> mergeChain(const FreeChain& chain,
                                         const std::vector<const Meniscus*>& known,

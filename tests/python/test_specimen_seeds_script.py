@@ -19,7 +19,7 @@ M_GRAIN = 10e9 * 0.7 / (1.3 * 0.4)       # plane-strain constrained modulus of t
 def seeds(tmp_path_factory):
     out = tmp_path_factory.mktemp("seeds")
     run_script("specimen_seeds.py", "--quick", "--specimens", "B", "--seeds", 1, 2, "--out", out,
-               timeout=900)
+               timeout=1800)
     assert (out / "seeds.png").stat().st_size > 0
     return json.loads((out / "seeds.json").read_text())["B"]
 

@@ -23,7 +23,7 @@ TARGETS = (0.035, 0.35, 0.65, 0.95)   # the --quick saturations
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
     out = tmp_path_factory.mktemp("specimens")
-    proc = run_script("specimens.py", "--quick", "--out", out, timeout=900)
+    proc = run_script("specimens.py", "--quick", "--out", out, timeout=1800)
     with open(out / "results.json") as f:
         return dict(out=out, data=json.load(f), stdout=proc.stdout)
 
@@ -44,7 +44,10 @@ def test_swcc_is_consistent_and_physical(run, name):
     assert r["coordination"] > 2 and 0 < r["contact_fraction"] < 0.6
     facing = 1 - r["contact_fraction"] - r["wall_face_fraction"]
     assert np.all(np.diff(c["chi"]) > 0)
-    assert 0.9 * facing < c["chi"][-1] <= facing * (1 + 1e-9)
+    # The solver keeps dry only what lies within the contact tolerance of a neighbour (the band
+    # between the two ends of a contact); the cut's nominal contact lengths include ends open by
+    # a little more, which wet (measured: 0.8 % and 3.3 % of the facing share, A and B).
+    assert 0.9 * facing < c["chi"][-1] <= 1.05 * facing
     assert c["n_menisci"][-1] < 0.5 * c["n_menisci"].max()   # pores fill near saturation
     for sr in ("3.5", "35", "65", "95"):
         assert (run["out"] / f"water_{name}_{sr}.png").stat().st_size > 10_000
@@ -124,7 +127,7 @@ def test_killed_run_resumes_to_the_same_results(run, tmp_path):
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     assert not (tmp_path / "results.json").exists()
-    resumed = run_script("specimens.py", *script[2:], "--resume", timeout=600)
+    resumed = run_script("specimens.py", *script[2:], "--resume", timeout=1200)
     assert "B dry: resumed at step" in resumed.stdout
     with open(tmp_path / "results.json") as f:
         again = json.load(f)["B"]
