@@ -35,9 +35,13 @@ def test_swcc_is_consistent_and_physical(run, name):
     c = {k: np.array(v, dtype=float) for k, v in r["swcc"].items()}
     n = len(TARGETS)
     assert all(len(v) == n for v in c.values())
-    # Each point is a consistent (Sr, Sm) pair within a jump of area(r) (a pore filling) of its
-    # target.
-    assert np.all(np.abs(c["saturation"] - TARGETS) < 0.02)
+    # Each point is a consistent (Sr, Sm) pair: on its target, or, where area(r) jumps across
+    # it (a pore filling), on the drier side of the jump, within the jump's size (a few % of
+    # the pore space here: the last pores of B fill from Sr 0.928).
+    matched = c["matched"].astype(bool)
+    assert np.all(np.abs(c["saturation"] - TARGETS)[matched] < 1e-4)
+    assert np.all((c["saturation"] <= np.array(TARGETS) + 1e-4)[~matched])
+    assert np.all(np.abs(c["saturation"] - TARGETS) < 0.05)
     assert np.all(np.diff(c["suction"]) < 0)           # wetter = lower suction
     # chi rises towards the share of the perimeter that faces the pores: contact faces and the
     # faces on the walls stay dry.
