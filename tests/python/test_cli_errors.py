@@ -166,7 +166,9 @@ def test_success_writes_result(cli, tmp_path):
         assert word in p.stdout
     res = json.loads(out.read_text())
     assert set(res) == {"radius", "suction", "water_area", "pore_area", "saturation", "n_menisci",
-                        "chi", "iterations", "area_matched", "bodies", "menisci", "water"}
+                        "chi", "iterations", "area_matched", "bodies", "menisci", "water",
+                        "balance"}
+    assert res["balance"]["relative_force"] < 1e-10
     assert res["radius"] == pytest.approx(0.07275 / 727.5, rel=1e-12)
     assert res["suction"] == pytest.approx(727.5, rel=1e-12)
     assert res["water_area"] > 0
