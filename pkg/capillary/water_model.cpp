@@ -600,9 +600,11 @@ CapillaryResult WaterModel::evaluate(Real radius) const {
 
 void WaterModel::addForces(const Distribution& d, Real radius, CapillaryResult& out) const {
   const Real tolerance = 1e-10 * lengthScale_;
-  const WaterBoundary boundary = d.boundary ? *d.boundary
-                                            : splitWaterBoundary(finalWater(d).regions, *frame_,
-                                                                 bodies_, *bodyGrid_, tolerance);
+  // Stage 6 leaves the boundary it walked last; walk it here only where stage 6 had nothing to do.
+  WaterBoundary walked;
+  if (!d.boundary)
+    walked = splitWaterBoundary(finalWater(d).regions, *frame_, bodies_, *bodyGrid_, tolerance);
+  const WaterBoundary& boundary = d.boundary ? *d.boundary : walked;
   const auto unbalanced =
       addWaterForces(boundary, allMenisci(d), bodies_, radius, options_.surfaceTension,
                      options_.contactTolerance, tolerance, out);
