@@ -151,9 +151,10 @@ def test_yade_export_writes_the_current_deformed_grains(run):
 @needs_yade
 def test_refresh_in_place_does_not_leak(run):
     r = run[0]["cost"]
-    # 3000 body refreshes. In place (the same row lists handed to Polyhedra.v) the peak memory
-    # stays put; replacing shapes leaks what YADE's list -> vector<Vector3r> converter keeps
-    # (~2-3 kB a body), which also shows this probe can see a leak of that size.
+    # 3000 body refreshes, the live Python heap traced. In place (the same row lists handed to
+    # Polyhedra.v) it stays put; replacing shapes leaks the rows YADE's list ->
+    # vector<Vector3r> converter keeps (16 rows of 3 floats a body, > 1 kB), which also shows
+    # this probe can see a leak of that size.
     assert r["bodies"] * r["reps"] == 3000
-    assert r["inPlace"]["rssGrowthKiB"] < 1024
-    assert r["replace"]["rssGrowthKiB"] > 2048, "YADE's converter no longer leaks: update the doc"
+    assert r["inPlace"]["liveGrowthKiB"] < 64
+    assert r["replace"]["liveGrowthKiB"] > 3000, "YADE's converter no longer leaks: update the doc"

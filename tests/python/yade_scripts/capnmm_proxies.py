@@ -15,11 +15,12 @@ PYTHONPATH at the built capnmm package; writes files under OUTDIR and prints one
    growth, against 10 replacements of every shape by a new Polyhedra.
 """
 
+import gc
 import json
 import os
-import resource
 import sys
 import time
+import tracemalloc
 
 import capnmm
 from capnmm.yade_proxies import PROXY_MASK, Proxies, place_prism
@@ -137,8 +138,10 @@ def record():
 
 
 def cost(n=300, reps=10):
-    """Seconds a body and ru_maxrss growth [KiB] of `reps` refresh() of n proxies (in place),
-    then of as many replacements by new Polyhedra (place_prism, what refresh() avoids)."""
+    """Microseconds a body, and growth of the live Python heap [KiB] (tracemalloc's current
+    size after a collection, not the process's peak RSS, which earlier phases can hide), of
+    `reps` refresh() of n proxies (in place), then of as many replacements by new Polyhedra
+    (place_prism, what refresh() avoids). Timed without tracing, then traced."""
     S = capnmm.O
     S.reset()
     for k in range(n):
@@ -146,16 +149,24 @@ def cost(n=300, reps=10):
     O.reset()
     proxies = Proxies(S.bodies, thickness=T)
     proxies.refresh()
-    out = {}
     replace = lambda: [place_prism(O.bodies[i], b._core.vertices, T)  # noqa: E731
                        for b, i in zip(proxies.bodies, proxies.ids)]
-    for name, f in (("inPlace", proxies.refresh), ("replace", replace)):
-        rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    phases = (("inPlace", proxies.refresh), ("replace", replace))
+    out = {}
+    for name, f in phases:
         t0 = time.perf_counter()
         for _ in range(reps):
             f()
-        out[name] = dict(usPerBody=(time.perf_counter() - t0) / (reps * n) * 1e6,
-                         rssGrowthKiB=resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - rss0)
+        out[name] = dict(usPerBody=(time.perf_counter() - t0) / (reps * n) * 1e6)
+    tracemalloc.start()
+    for name, f in phases:
+        gc.collect()
+        live0 = tracemalloc.get_traced_memory()[0]
+        for _ in range(reps):
+            f()
+        gc.collect()
+        out[name]["liveGrowthKiB"] = (tracemalloc.get_traced_memory()[0] - live0) / 1024
+    tracemalloc.stop()
     return dict(bodies=n, reps=reps, **out)
 
 
