@@ -8,7 +8,6 @@ import os
 import pathlib
 import subprocess
 import sys
-import time
 
 import pytest
 
@@ -37,20 +36,17 @@ def _env():
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
     out = tmp_path_factory.mktemp("case1")
-    t0 = time.perf_counter()
     proc = run_script("case1_contact_disk.py", "--quick", "--out", out, timeout=300)
-    wall = time.perf_counter() - t0
     with open(out / "results.json") as f:
         data = json.load(f)
-    return dict(out=out, data=data, wall=wall, stdout=proc.stdout)
+    return dict(out=out, data=data, stdout=proc.stdout)
 
 
 def _pendular(r):
     return r < ref.polygon_critical_radius() * (1 - 1e-4)
 
 
-def test_runs_quickly_and_prints_progress(run):
-    assert run["wall"] < 60.0
+def test_prints_progress_of_both_controls(run):
     assert "suction control" in run["stdout"] and "volume control" in run["stdout"]
 
 

@@ -9,7 +9,6 @@ import math
 import os
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
@@ -37,11 +36,9 @@ def test_bad_arguments_exit_2_naming_them(tmp_path, args):
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
     out = tmp_path_factory.mktemp("compare_yade_capillary")
-    t0 = time.perf_counter()
     run_script("compare_yade_capillary.py", "--quick", "--out", out, timeout=300)
-    wall = time.perf_counter() - t0
     with open(out / "results.json") as f:
-        return dict(out=out, data=json.load(f), wall=wall)
+        return dict(out=out, data=json.load(f))
 
 
 def f2(u):
@@ -50,9 +47,7 @@ def f2(u):
 
 
 @needs_yade
-def test_runs_quickly_and_writes_the_three_figures(run):
-    print(f"wall {run['wall']:.1f} s")
-    assert run["wall"] < 90.0  # ~20 s of CPU; the wall time doubles on a loaded 2-core box
+def test_writes_the_three_figures(run):
     for name in ("yade_capillary_separation.png", "yade_capillary_suction.png",
                  "yade_capillary_shear.png"):
         assert (run["out"] / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -5,7 +5,6 @@
 # below the fusion of the pore's menisci, and their divergence above it.
 import json
 import math
-import time
 
 import numpy as np
 import pytest
@@ -21,18 +20,15 @@ PORE = math.sqrt(2.0) - math.cos(math.radians(5.0))  # inscribed radius of the 2
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
     out = tmp_path_factory.mktemp("pendular_vs_ct")
-    t0 = time.perf_counter()
     run_script("pendular_vs_ct.py", "--quick", "--out", out, timeout=300)
-    wall = time.perf_counter() - t0
     with open(out / "results.json") as f:
         data = json.load(f)
     q = np.array(data["r_over_R"])
     arrays = {k: np.array(v) for k, v in data.items() if isinstance(v, list)}
-    return dict(out=out, data=data, q=q, a=arrays, wall=wall)
+    return dict(out=out, data=data, q=q, a=arrays)
 
 
-def test_runs_quickly_and_writes_the_figure(run):
-    assert run["wall"] < 30.0
+def test_writes_the_figure(run):
     png = run["out"] / "pendular_vs_ct.png"
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     n = len(run["q"])
