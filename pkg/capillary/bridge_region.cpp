@@ -2,7 +2,9 @@
 #include "capillary/bridge_region.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <utility>
 
 #include "geometry/circle_geometry.hpp"
 
@@ -13,18 +15,70 @@ namespace {
 // Largest angle between the arc samples used to detect fused menisci [rad].
 constexpr Real kSampleStep = 0.1;
 
-// Closest points between a vertex of `p` and the edges of `q` (one direction of the search).
+// Squared distance from v to the box [lo, hi] (0 inside) [m^2].
+Real squaredDistanceToBox(const Vec2& v, const Vec2& lo, const Vec2& hi) {
+  const Real dx = std::max({lo.x() - v.x(), Real(0), v.x() - hi.x()});
+  const Real dy = std::max({lo.y() - v.y(), Real(0), v.y() - hi.y()});
+  return dx * dx + dy * dy;
+}
+
+// Whether the boxes of segments ab and cd, grown by pad, overlap.
+bool segmentBoxesMeet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, Real pad) {
+  return std::min(a.x(), b.x()) - pad <= std::max(c.x(), d.x()) &&
+         std::min(c.x(), d.x()) - pad <= std::max(a.x(), b.x()) &&
+         std::min(a.y(), b.y()) - pad <= std::max(c.y(), d.y()) &&
+         std::min(c.y(), d.y()) - pad <= std::max(a.y(), b.y());
+}
+
+// Whether segment ab's box, grown by pad, meets box.
+bool segmentMeetsBox(const Vec2& a, const Vec2& b, const Aabb& box, Real pad) {
+  return segmentBoxesMeet(a, b, box.lo, box.hi, pad);
+}
+
+// A length [m] above the round-off of any distance or crossing computed from p's and q's
+// coordinates (1e4 ulps of their magnitude): what the exact pruning below allows for.
+Real roundOffPad(const ConvexPolygon& p, const ConvexPolygon& q) {
+  const Real m = std::max({p.aabb().lo.cwiseAbs().maxCoeff(), p.aabb().hi.cwiseAbs().maxCoeff(),
+                           q.aabb().lo.cwiseAbs().maxCoeff(), q.aabb().hi.cwiseAbs().maxCoeff()});
+  return 1e-12 * m;
+}
+
+// The closest vertex-edge pair of p's vertices against q's edges, improving `best` (squared
+// distance [m^2]) and `out`. The result is that of testing every pair in the order (vertex,
+// edge) and keeping the first strictly closer one: the vertices are visited nearest q's box
+// first, a tie keeps the smaller (vertex, edge) index pair, and a vertex or edge is skipped only
+// when its box distance exceeds the best distance by more than `pad` (so it cannot be closer or
+// tie even at round-off).
 void closestVertexEdge(const ConvexPolygon& p, const BoundaryWalk& pw, const ConvexPolygon& q,
-                       const BoundaryWalk& qw, bool pIsFirst, Real& best, NeckPoint& out) {
-  for (std::size_t i = 0; i < p.size(); ++i) {
+                       const BoundaryWalk& qw, bool pIsFirst, Real pad, Real& best,
+                       NeckPoint& out) {
+  const std::size_t n = p.size(), m = q.size();
+  std::vector<std::pair<Real, std::size_t>> order(n);
+  for (std::size_t i = 0; i < n; ++i)
+    order[i] = {squaredDistanceToBox(p.vertex(i), q.aabb().lo, q.aabb().hi), i};
+  std::sort(order.begin(), order.end());
+  auto bound = [&] {
+    const Real reach = std::sqrt(best) + pad;
+    return reach * reach;
+  };
+  Real limit = bound();
+  std::size_t bestI = n, bestJ = m;  // indices of this call's best pair (none yet)
+  for (const auto& [boxDistance, i] : order) {
+    if (boxDistance > limit) break;
     const Vec2& v = p.vertex(i);
-    for (std::size_t j = 0; j < q.size(); ++j) {
-      const Vec2 a = q.vertex(j), e = q.vertex(j + 1) - a;
+    for (std::size_t j = 0; j < m; ++j) {
+      const Vec2& a = q.vertex(j);
+      const Vec2& b = q.vertex(j + 1);
+      if (squaredDistanceToBox(v, a.cwiseMin(b), a.cwiseMax(b)) > limit) continue;
+      const Vec2 e = b - a;
       const Real t = std::clamp((v - a).dot(e) / e.squaredNorm(), Real(0), Real(1));
       const Vec2 c = a + t * e;
       const Real d = (v - c).squaredNorm();
-      if (d < best) {
+      const bool earlier = bestI < n && std::make_pair(i, j) < std::make_pair(bestI, bestJ);
+      if (d < best || (d == best && earlier)) {
         best = d;
+        limit = bound();
+        bestI = i, bestJ = j;
         const Real sv = pw.atVertex(i), sc = qw.atEdgePoint(j, c);
         out = pIsFirst ? NeckPoint{v, c, sv, sc} : NeckPoint{c, v, sc, sv};
       }
@@ -49,13 +103,21 @@ std::vector<Crossing> bandCrossings(const ConvexPolygon& p, const BoundaryWalk& 
     const Vec2 a = q.normal((k + q.size() - 1) % q.size()), b = q.normal(k);
     pushed[k] = q.vertex(k) + band * (a + b) / (1 + a.dot(b));
   }
+  Aabb pushedBox{pushed[0], pushed[0]};
+  for (const Vec2& v : pushed) pushedBox.include(v);
+  const Real pad = roundOffPad(p, q) + band;
   std::vector<Crossing> out;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::size_t k = 0; k < pushed.size(); ++k)
-      for (const Vec2& x : intersectSegments(p.vertex(i), p.vertex(i + 1), pushed[k],
-                                             pushed[(k + 1) % pushed.size()], 0.0))
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!segmentMeetsBox(p.vertex(i), p.vertex(i + 1), pushedBox, pad)) continue;
+    for (std::size_t k = 0; k < pushed.size(); ++k) {
+      const Vec2& c = pushed[k];
+      const Vec2& d = pushed[(k + 1) % pushed.size()];
+      if (!segmentBoxesMeet(p.vertex(i), p.vertex(i + 1), c, d, pad)) continue;
+      for (const Vec2& x : intersectSegments(p.vertex(i), p.vertex(i + 1), c, d, 0.0))
         out.push_back(
             {x, pw.atEdgePoint(i, x), (p.vertex(i + 1) - p.vertex(i)).dot(q.normal(k)) < 0});
+    }
+  }
   return out;
 }
 
@@ -93,8 +155,16 @@ PairNeck computeNeck(const ConvexPolygon& first, const BoundaryWalk& firstWalk,
   }
   PairNeck neck;
   const Real tol = 1e-12 * (first.aabb().hi - first.aabb().lo).norm();
-  for (std::size_t i = 0; i < first.size(); ++i)
+  const Real pad = roundOffPad(first, second);
+  // A crossing lies in both edges' boxes: edges whose boxes (grown by the round-off) miss the
+  // other body's box or the other edge's box are skipped, in the same order as all pairs.
+  const bool boxesMeet = first.aabb().inflated(pad).overlaps(second.aabb());
+  for (std::size_t i = 0; boxesMeet && i < first.size(); ++i) {
+    if (!segmentMeetsBox(first.vertex(i), first.vertex(i + 1), second.aabb(), pad)) continue;
     for (std::size_t j = 0; j < second.size(); ++j) {
+      if (!segmentBoxesMeet(first.vertex(i), first.vertex(i + 1), second.vertex(j),
+                            second.vertex(j + 1), pad))
+        continue;
       const auto hits = intersectSegments(first.vertex(i), first.vertex(i + 1), second.vertex(j),
                                           second.vertex(j + 1), 0.0);
       for (const Vec2& x : hits) {
@@ -107,6 +177,7 @@ PairNeck computeNeck(const ConvexPolygon& first, const BoundaryWalk& firstWalk,
               {x, x, firstWalk.atEdgePoint(i, x), secondWalk.atEdgePoint(j, x), entering});
       }
     }
+  }
   if (neck.points.size() >= 2) {
     neck.overlapping = true;
     return neck;
@@ -114,8 +185,8 @@ PairNeck computeNeck(const ConvexPolygon& first, const BoundaryWalk& firstWalk,
   neck.points.clear();
   Real best = std::numeric_limits<Real>::infinity();
   NeckPoint closest;
-  closestVertexEdge(first, firstWalk, second, secondWalk, true, best, closest);
-  closestVertexEdge(second, secondWalk, first, firstWalk, false, best, closest);
+  closestVertexEdge(first, firstWalk, second, secondWalk, true, pad, best, closest);
+  closestVertexEdge(second, secondWalk, first, firstWalk, false, pad, best, closest);
   neck.points.push_back(closest);
   neck.gap = std::sqrt(best);
   return neck;
