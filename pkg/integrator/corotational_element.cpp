@@ -14,13 +14,14 @@ Mat2 gradientOf(const Vec2* g, const ElementVector& ue) {
   return F;
 }
 
-// corotationalResponse of an element of area `area` and weight gradients g.
+// corotationalResponse of an element of area `area` and weight gradients g, but for the angle of
+// R (left 0: the force path needs R, not its angle), which goes to R.
 inline CorotationalResponse respond(const Vec2* g, Real area, const ElasticMaterial& material,
-                                    const ElementVector& ue) {
+                                    const ElementVector& ue, Mat2& R) {
   CorotationalResponse r;
   r.F = gradientOf(g, ue);
   const PolarDecomposition pd = polarDecompose(r.F);
-  r.rotation = pd.angle;
+  R = pd.R;
   // U - I = R^T (I + H) - I = (R^T - I) + R^T H, H = F - I: no absolute positions involved.
   const Mat2 H = r.F - Mat2::Identity();
   Mat2 strain = (pd.R.transpose() - Mat2::Identity()) + pd.R.transpose() * H;
@@ -48,12 +49,16 @@ Mat2 deformationGradient(const ManifoldElement& e, const ElementVector& ue) {
 
 CorotationalResponse corotationalResponse(const ManifoldElement& e, const ElasticMaterial& material,
                                           const ElementVector& ue) {
-  return respond(gradients(e).data(), e.area(), material, ue);
+  PolarDecomposition pd;
+  CorotationalResponse r = respond(gradients(e).data(), e.area(), material, ue, pd.R);
+  r.rotation = pd.angle();
+  return r;
 }
 
 ElementVector corotationalForce(const Vec2* gradients, Real area, const ElasticMaterial& material,
                                 const ElementVector& ue) {
-  return respond(gradients, area, material, ue).force;
+  Mat2 R;
+  return respond(gradients, area, material, ue, R).force;
 }
 
 Voigt stressInGlobalFrame(const CorotationalResponse& r) {

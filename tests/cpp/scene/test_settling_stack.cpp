@@ -61,7 +61,9 @@ long settle(Real stepFactor) {
   while (steps < maxSteps) {
     scene.run(1000);
     steps += 1000;
-    if (steps > 5000 && scene.unbalancedForce < 1e-3) break;
+    // At 1e-3 a passing swing could stop the run with the floor 0.55 % off the weight (seen
+    // after a round-off change); at 2e-4 the stack is at rest (a few thousand steps later).
+    if (steps > 5000 && scene.unbalancedForce < 2e-4) break;
   }
   // The force on the floor is the grains' push; its reaction on them is upward.
   const Real reaction = -scene.body(floor).rigid().force.y();
@@ -71,8 +73,8 @@ long settle(Real stepFactor) {
       "floor reaction %.6e N/m, weight %.6e N/m, ratio - 1 = %.2e\n",
       stepFactor, steps, scene.timeStep(), scene.time, scene.unbalancedForce,
       scene.interactions.geoms.size(), reaction, weight, reaction / weight - 1);
-  EXPECT_LT(scene.unbalancedForce, 1e-3);
-  EXPECT_NEAR(reaction / weight, 1, 5e-3);
+  EXPECT_LT(scene.unbalancedForce, 2e-4);
+  EXPECT_NEAR(reaction / weight, 1, 2e-3);
   // The upper grains rest on the lower ones: they are above the first row.
   for (int id = 6; id < 8; ++id) EXPECT_GT(scene.body(id).bound().lo.y(), 0.9 * kA);
   return steps;
@@ -81,8 +83,8 @@ long settle(Real stepFactor) {
 TEST(SettlingStack, ReachesEquilibriumWithTheFloorCarryingTheWeight) { settle(1); }
 
 // Selective density scaling (inertia added to the light rim patches only, weight unchanged)
-// allows a 3x larger step: the same equilibrium in fewer steps (measured 74 000 against
-// 187 000).
+// allows a 3x larger step: the same equilibrium in fewer steps (measured 76 000 against
+// 188 000).
 TEST(SettlingStack, DensityScalingReachesTheSameEquilibriumInFewerSteps) {
   EXPECT_LT(settle(3), 0.6 * settle(1));
 }
