@@ -21,6 +21,15 @@ namespace capnmm::python {
 
 namespace {
 
+// Changes one of e's FIRE constants, refusing (InputError by its name) a value out of range.
+template <class Edit>
+void setFire(NmmIntegrator& e, Edit edit) {
+  FireParameters p = e.fire;
+  edit(p);
+  validate(p);
+  e.fire = p;
+}
+
 Vec2 vecFrom(const py::object& value, const std::string& field) {
   const py::array_t<double> a = py::array_t<double, py::array::forcecast>::ensure(value);
   if (!a || a.ndim() != 1 || a.shape(0) != 2)
@@ -318,7 +327,23 @@ void bindEngines(py::module_& m) {
           [](NmmIntegrator& e, Real c) { e.damping.viscousDamping = c; })
       .def_property(
           "rigidModeDamping", [](const NmmIntegrator& e) { return e.damping.rigidModes; },
-          [](NmmIntegrator& e, bool on) { e.damping.rigidModes = on; });
+          [](NmmIntegrator& e, bool on) { e.damping.rigidModes = on; })
+      .def_property(
+          "fire", [](const NmmIntegrator& e) { return e.fire.enabled; },
+          [](NmmIntegrator& e, bool on) { e.fire.enabled = on; })
+      .def_property(
+          "fireAlphaStart", [](const NmmIntegrator& e) { return e.fire.alphaStart; },
+          [](NmmIntegrator& e, Real a) { setFire(e, [a](FireParameters& p) { p.alphaStart = a; }); })
+      .def_property(
+          "fireAlphaShrink", [](const NmmIntegrator& e) { return e.fire.alphaShrink; },
+          [](NmmIntegrator& e, Real a) { setFire(e, [a](FireParameters& p) { p.alphaShrink = a; }); })
+      .def_property(
+          "fireDelay", [](const NmmIntegrator& e) { return e.fire.delay; },
+          [](NmmIntegrator& e, long n) { setFire(e, [n](FireParameters& p) { p.delay = n; }); })
+      .def_property_readonly("fireAlpha",
+                             [](const NmmIntegrator& e) { return e.fireState.alpha; })
+      .def_property_readonly("fireStops",
+                             [](const NmmIntegrator& e) { return e.fireState.stops; });
   py::class_<CallbackEngine, PeriodicEngine, std::shared_ptr<CallbackEngine>>(m, "CallbackEngine")
       .def(py::init<>())
       .def("setCommand", [](CallbackEngine& e, py::object f) {

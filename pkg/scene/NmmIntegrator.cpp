@@ -11,6 +11,7 @@ namespace capnmm {
 
 void NmmIntegrator::action(Scene& scene) {
   validate(damping);
+  if (fire.enabled) validate(fire);
   const Real dt = scene.timeStep();
   if (!(dt > 0)) return;
   const auto& bodies = scene.bodies();
@@ -31,14 +32,30 @@ void NmmIntegrator::action(Scene& scene) {
                         b.grain().cover, b.grain().material, dt, damping);
   }
   tallies_.assign(bodies.size(), Tally{});
-  parallelFor(bodies.size(), [&](std::size_t i) {
+  auto close = [&](std::size_t i) {
     Body& b = *bodies[i];
     if (b.isDeformable())
-      integrateGrain(scene, b, i, tallies_[i]);
+      closeGrainStep(scene, b, i, tallies_[i]);
     else
-      integrateRigid(scene, b, dt, tallies_[i]);
+      closeRigidStep(scene, b, dt, tallies_[i]);
+  };
+  auto open = [&](std::size_t i, const FireMix* mix) {
+    Body& b = *bodies[i];
+    if (b.isDeformable())
+      openGrainStep(b, i, mix);
+    else
+      openRigidStep(scene, b, dt, mix, tallies_[i]);
     b.updateBoundary();
-  });
+  };
+  if (!fire.enabled) {  // each body on its own: one pass
+    parallelFor(bodies.size(), [&](std::size_t i) { close(i), open(i, nullptr); });
+  } else {  // FIRE decides on the sums over all bodies between the two halves
+    parallelFor(bodies.size(), close);
+    FireSums sums;
+    for (const Tally& t : tallies_) sums.add(t.fire);
+    const FireMix mix = fireMix(sums, fire, fireState);
+    parallelFor(bodies.size(), [&](std::size_t i) { open(i, &mix); });
+  }
   Tally sum;
   for (const Tally& t : tallies_) {
     sum.netForceSum += t.netForceSum, sum.carriers += t.carriers;
@@ -63,7 +80,18 @@ void NmmIntegrator::action(Scene& scene) {
   }
 }
 
-void NmmIntegrator::integrateGrain(const Scene& scene, Body& body, std::size_t slot,
+namespace {
+
+// v <- mix(v) on one DOF; returns the kinetic energy it took out [J/m].
+Real steered(Real& v, Real m, Real f, const FireMix& mix) {
+  const Real before = v;
+  v = mix.apply(v, m, f);
+  return 0.5 * m * (before * before - v * v);
+}
+
+}  // namespace
+
+void NmmIntegrator::closeGrainStep(const Scene& scene, Body& body, std::size_t slot,
                                    Tally& tally) const {
   DeformableGrain& g = body.grain();
   GrainState& s = g.state;
@@ -91,14 +119,46 @@ void NmmIntegrator::integrateGrain(const Scene& scene, Body& body, std::size_t s
   for (Eigen::Index k = 0; k < s.u.size(); k += 2)
     tally.netForceSum += std::sqrt(s.force[k] * s.force[k] + s.force[k + 1] * s.force[k + 1]),
         ++tally.carriers;
+  if (fire.enabled)
+    for (Eigen::Index i = 0; i < s.v.size(); ++i)
+      if (s.mass[i] > 0) tally.fire.add(s.v[i], s.mass[i], s.force[i]);
   if (scene.trackEnergy) {
     tally.kinetic += kineticEnergy(s);
     tally.elastic += elasticEnergy(g.cover, g.material, s.u);
   }
-  sl.integrator->beginStep(s);
 }
 
-void NmmIntegrator::integrateRigid(const Scene& scene, Body& body, Real dt, Tally& tally) const {
+void NmmIntegrator::openGrainStep(Body& body, std::size_t slot, const FireMix* mix) const {
+  if (body.fixed()) return;
+  GrainState& s = body.grain().state;
+  if (mix)
+    for (Eigen::Index i = 0; i < s.v.size(); ++i)
+      if (s.mass[i] > 0) s.dampingDissipation += steered(s.v[i], s.mass[i], s.force[i], *mix);
+  slots_[slot].integrator->beginStep(s);
+}
+
+namespace {
+
+// A rigid body's three DOFs (x, y, rotation): free or not, velocity, net force, inertia.
+struct RigidDofs {
+  bool free[3];
+  Real* velocity[3];
+  Real force[3];
+  Real inertia[3];
+};
+
+RigidDofs rigidDofs(const Scene& scene, Body& body) {
+  RigidState& s = body.rigid();
+  const Vec2 f = s.force + s.appliedForce + s.mass / body.massScale() * scene.gravity;
+  return {{!(s.blocked & kBlockX), !(s.blocked & kBlockY), !(s.blocked & kBlockRotation)},
+          {&s.velocity.x(), &s.velocity.y(), &s.angularVelocity},
+          {f.x(), f.y(), s.torque + s.appliedTorque},
+          {s.mass, s.mass, s.inertia}};
+}
+
+}  // namespace
+
+void NmmIntegrator::closeRigidStep(const Scene& scene, Body& body, Real dt, Tally& tally) const {
   RigidState& s = body.rigid();
   const Real trueMass = s.mass / body.massScale();
   if (scene.trackEnergy) {
@@ -108,33 +168,42 @@ void NmmIntegrator::integrateRigid(const Scene& scene, Body& body, Real dt, Tall
     if (s.blocked & kBlockY) tally.boundaryWork -= s.force.y() * s.velocity.y() * dt;
     if (s.blocked & kBlockRotation) tally.boundaryWork -= s.torque * s.angularVelocity * dt;
   }
-  const Vec2 f = s.force + s.appliedForce + trueMass * scene.gravity;
-  const Real torque = s.torque + s.appliedTorque;
+  const RigidDofs d = rigidDofs(scene, body);
   const Real h = 0.5 * dt, alpha = damping.localDamping, c = damping.viscousDamping;
-  Real work = 0;
-  const bool free[3] = {!(s.blocked & kBlockX), !(s.blocked & kBlockY),
-                        !(s.blocked & kBlockRotation)};
-  Real* velocity[3] = {&s.velocity.x(), &s.velocity.y(), &s.angularVelocity};
-  const Real force[3] = {f.x(), f.y(), torque};
-  const Real inertia[3] = {s.mass, s.mass, s.inertia};
   for (int k = 0; k < 3; ++k) {
-    if (!free[k]) continue;
-    if (s.steps > 0) work += dampedHalfKick(*velocity[k], inertia[k], force[k], h, alpha, c, false);
+    if (!d.free[k]) continue;
+    if (s.steps > 0)
+      tally.closingWork +=
+          dampedHalfKick(*d.velocity[k], d.inertia[k], d.force[k], h, alpha, c, false);
   }
-  Vec2 freeForce{free[0] ? f.x() : 0, free[1] ? f.y() : 0};
-  if (free[0] || free[1] || free[2]) {
+  const Vec2 freeForce{d.free[0] ? d.force[0] : 0, d.free[1] ? d.force[1] : 0};
+  if (d.free[0] || d.free[1] || d.free[2]) {
     tally.netForceSum += freeForce.norm();
     ++tally.carriers;
   }
+  if (fire.enabled)
+    for (int k = 0; k < 3; ++k)
+      if (d.free[k]) tally.fire.add(*d.velocity[k], d.inertia[k], d.force[k]);
   if (scene.trackEnergy) {  // free DOFs only: driven ones are the boundary's business
     const Vec2 moved = s.position - body.reference().centroid();
     for (int k = 0; k < 3; ++k)
-      if (free[k]) tally.kinetic += 0.5 * inertia[k] * *velocity[k] * *velocity[k];
+      if (d.free[k]) tally.kinetic += 0.5 * d.inertia[k] * *d.velocity[k] * *d.velocity[k];
     for (int k = 0; k < 2; ++k)
-      if (free[k]) tally.gravity -= trueMass * scene.gravity[k] * moved[k];
+      if (d.free[k]) tally.gravity -= trueMass * scene.gravity[k] * moved[k];
   }
-  for (int k = 0; k < 3; ++k)
-    if (free[k]) work += dampedHalfKick(*velocity[k], inertia[k], force[k], h, alpha, c, true);
+}
+
+void NmmIntegrator::openRigidStep(const Scene& scene, Body& body, Real dt, const FireMix* mix,
+                                  Tally& tally) const {
+  RigidState& s = body.rigid();
+  const RigidDofs d = rigidDofs(scene, body);
+  const Real h = 0.5 * dt, alpha = damping.localDamping, c = damping.viscousDamping;
+  Real work = tally.closingWork;
+  for (int k = 0; k < 3; ++k) {
+    if (!d.free[k]) continue;
+    if (mix) s.dampingDissipation += steered(*d.velocity[k], d.inertia[k], d.force[k], *mix);
+    work += dampedHalfKick(*d.velocity[k], d.inertia[k], d.force[k], h, alpha, c, true);
+  }
   s.dampingDissipation -= work;
   if (scene.trackEnergy) tally.damping += s.dampingDissipation;
   s.position += dt * s.velocity;

@@ -11,6 +11,7 @@
 #include "io/json_io.hpp"
 #include "scene/CapillaryEngine.hpp"
 #include "scene/InteractionLoop.hpp"
+#include "scene/NmmIntegrator.hpp"
 #include "scene/scene.hpp"
 
 namespace capnmm {
@@ -19,7 +20,7 @@ namespace {
 
 using Json = nlohmann::json;
 constexpr const char* kFormat = "capnmm-checkpoint";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // 2: NmmIntegrator keeps FIRE's state
 
 Json vectorJson(const Eigen::VectorXd& v, const std::string& field) {
   Json a = Json::array();
@@ -99,6 +100,10 @@ Json engineJson(const Engine& e, std::size_t index) {
     j["capillary"] = capillaryJson(*c, "engines[" + std::to_string(index) + "].capillary");
   if (const auto* p = dynamic_cast<const PeriodicEngine*>(&e))
     j["periodic"] = {{"iterLast", p->iterLast}, {"virtLast", p->virtLast}, {"nDone", p->nDone}};
+  if (const auto* n = dynamic_cast<const NmmIntegrator*>(&e))
+    j["fire"] = {{"alpha", n->fireState.alpha},
+                 {"positiveSteps", n->fireState.positiveSteps},
+                 {"stops", n->fireState.stops}};
   if (const auto* loop = dynamic_cast<const InteractionLoop*>(&e)) {
     Json contacts = Json::array();
     for (const auto& [k, h] : loop->penaltyLaw().histories())
@@ -257,6 +262,14 @@ void restoreEngine(const Json& j, Engine& e, std::size_t index, const Scene& sce
     const long iterLast = q.at("iterLast").get<long>(), nDone = q.at("nDone").get<long>();
     const Real virtLast = q.at("virtLast").get<Real>();
     if (apply) p->iterLast = iterLast, p->virtLast = virtLast, p->nDone = nDone;
+  }
+  if (auto* n = dynamic_cast<NmmIntegrator*>(&e)) {
+    const Json& q = j.at("fire");
+    FireState fire;
+    fire.alpha = numberFrom(q.at("alpha"), f + ".fire.alpha");
+    fire.positiveSteps = q.at("positiveSteps").get<long>();
+    fire.stops = q.at("stops").get<long>();
+    if (apply) n->fireState = fire;
   }
   if (auto* loop = dynamic_cast<InteractionLoop*>(&e)) {
     std::map<ContactKey, ShearHistory> histories;

@@ -12,8 +12,9 @@ class Scene;
 /// Writes, atomically: the clock, the fixed dt (if any), the energies, every body's state
 /// (grains: u, v, inertia per DOF, damping work, step counters, fixed; rigid bodies: position,
 /// angle, velocities, blocked DOFs, applied loads, mass scale) and, per engine, its periodic
-/// counters, an InteractionLoop's contact histories (and pendular bridges) and a
-/// CapillaryEngine's control targets, solve step and count, applied loads and last result.
+/// counters, an NmmIntegrator's FIRE state, an InteractionLoop's contact histories (and
+/// pendular bridges) and a CapillaryEngine's control targets, solve step and count, applied
+/// loads and last result.
 /// Doubles round-trip exactly.
 void saveCheckpoint(const Scene& scene, const std::string& path);
 

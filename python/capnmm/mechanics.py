@@ -185,22 +185,27 @@ def InteractionLoop(geoms=None, physs=None, laws=None, **kw):
     return _configured(loop, "InteractionLoop", kw)
 
 
-def NmmIntegrator(damping=0.0, viscousDamping=0.0, rigidModeDamping=False, **kw):
+def NmmIntegrator(damping=0.0, viscousDamping=0.0, rigidModeDamping=False, fire=False, **kw):
     """Explicit integration of grains and rigid bodies; damping = Cundall local damping in
     [0, 1), viscousDamping [1/s] >= 0 (mass proportional). rigidModeDamping=True applies
     Cundall's damping to each grain's rigid-body modes as a whole and to its deformation per
     DOF, so that vibrating patches put no net damping force on a drifting grain (quasi-static
-    runs); False damps every patch DOF on its own."""
+    runs); False damps every patch DOF on its own. fire=True adds FIRE relaxation
+    (doc/integrator.md): the velocities are steered towards the force while its power is
+    positive and all motion stops when it turns negative; fireAlphaStart (0.1),
+    fireAlphaShrink (0.99) and fireDelay (5 steps) are its constants, fireStops and fireAlpha
+    its state."""
     d = _checks.number("damping", damping)
     if not 0 <= d < 1:
         raise ValueError(f"damping: must be in [0, 1) (got {damping!r})")
     c = _checks.number("viscousDamping", viscousDamping)
     if c < 0:
         raise ValueError(f"viscousDamping: must be >= 0 (got {viscousDamping!r})")
-    if not isinstance(rigidModeDamping, bool):
-        raise ValueError(f"rigidModeDamping: must be True or False (got {rigidModeDamping!r})")
+    for name, flag in (("rigidModeDamping", rigidModeDamping), ("fire", fire)):
+        if not isinstance(flag, bool):
+            raise ValueError(f"{name}: must be True or False (got {flag!r})")
     e = _capnmm.NmmIntegrator()
-    e.damping, e.viscousDamping, e.rigidModeDamping = d, c, rigidModeDamping
+    e.damping, e.viscousDamping, e.rigidModeDamping, e.fire = d, c, rigidModeDamping, fire
     return _configured(e, "NmmIntegrator", kw)
 
 
