@@ -22,6 +22,7 @@ CALM_CHECKS = 3                    # ... at this many checks in a row; or else a
 STILL = (25, 1e-4, 1e-3)           # still over 25 checks (< 1e-4 of the settlement), the
                                    # median unbalanced < 1e-3: at rest but for water updates
 CHUNK = 2000                       # steps between progress lines and checks
+VERLET = 0.02                      # collider's Verlet distance / cover side (the contact reach)
 WATER_PERIOD = 500                 # steps between water updates (CHUNK is a multiple)
 # Steps: (settle min, settle max, load ramp, hold min, hold max).
 SCHEDULE = {"full": (10_000, 100_000, 40_000, 10_000, 2_000_000),
@@ -71,7 +72,7 @@ class Compression:
                                material=box_mat, blockedDOFs="xZ")
         O.bodies.append(self.walls + [self.plate])
         self.plate_rest = self.plate.position[1]      # centre of the plate resting at `height`
-        engines = [ForceResetter(), AabbCollider(),
+        engines = [ForceResetter(), AabbCollider(verletDistance=VERLET * spacing),
                    InteractionLoop([Ig2_Polygon_Polygon_VertexEdgeGeom(reach=0.02 * spacing)],
                                    [Ip2_GrainMat_GrainMat_ContactPhys()],
                                    [Law2_VertexEdgeGeom_ContactPhys_CoulombPenalty()])]

@@ -27,15 +27,18 @@ Real segmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
 }
 
 // Signed distance of p to the convex ring v with edge normals n: negative inside, Euclidean
-// outside [m].
-Real signedDistance(const std::vector<Vec2>& v, const Vec2* n, const Vec2& p) {
+// outside [m]. Outside, the squared distance to each edge j goes to squared[j] [m^2], and
+// `outside` is set.
+Real signedDistance(const std::vector<Vec2>& v, const Vec2* n, const Vec2& p, Real* squared,
+                    bool& outside) {
   Real maxPlane = -std::numeric_limits<Real>::infinity();
   for (std::size_t j = 0; j < v.size(); ++j) maxPlane = std::max(maxPlane, n[j].dot(p - v[j]));
-  if (maxPlane <= 0) return maxPlane;
+  outside = maxPlane > 0;
+  if (!outside) return maxPlane;
   // The smallest distance is the root of the smallest square (sqrt rounds monotonically).
   Real d2 = std::numeric_limits<Real>::infinity();
   for (std::size_t j = 0; j < v.size(); ++j)
-    d2 = std::min(d2, segmentDistance2(p, v[j], v[next(j, v.size())]));
+    d2 = std::min(d2, squared[j] = segmentDistance2(p, v[j], v[next(j, v.size())]));
   return std::sqrt(d2);
 }
 
@@ -107,7 +110,10 @@ void vertexPass(const Ig2_Polygon_Polygon_VertexEdgeGeom& ig, Real cosTol,
     const Vec2& x = p[i];
     const Vec2 outside = (box.lo - x).cwiseMax(x - box.hi);
     if (outside.maxCoeff() > far) continue;
-    const Real depth = signedDistance(q, normalsQ, x);
+    thread_local std::vector<Real> distance;
+    distance.resize(nq);
+    bool beyond = false;  // x outside q: distance holds the squared edge distances
+    const Real depth = signedDistance(q, normalsQ, x, distance.data(), beyond);
     if (depth > ig.reach) continue;
     const Vec2& nPrev = normalsP[prev(i, np)];
     const Vec2& nNext = normalsP[i];
@@ -116,11 +122,9 @@ void vertexPass(const Ig2_Polygon_Polygon_VertexEdgeGeom& ig, Real cosTol,
     // facing edges within the reach of the nearest edge count, else the nearest edge is taken:
     // an outside vertex whose bisector turns away from the near edges must not be paired with a
     // facing edge on q's far side (a deep, false penetration).
-    thread_local std::vector<Real> distance;
-    distance.resize(nq);
     int best = -1;
     for (std::size_t j = 0; j < nq; ++j) {
-      distance[j] = segmentDistance(x, q[j], q[next(j, nq)]);
+      distance[j] = beyond ? std::sqrt(distance[j]) : segmentDistance(x, q[j], q[next(j, nq)]);
       if (best < 0 || distance[j] < distance[static_cast<std::size_t>(best)])
         best = static_cast<int>(j);
     }

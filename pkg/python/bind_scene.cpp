@@ -310,7 +310,9 @@ void bindEngines(py::module_& m) {
       .def(py::init<>());
   py::class_<AabbCollider, Engine, std::shared_ptr<AabbCollider>>(m, "AabbCollider")
       .def(py::init<>())
-      .def_readwrite("margin", &AabbCollider::margin);
+      .def_readwrite("margin", &AabbCollider::margin)
+      .def_readwrite("verletDistance", &AabbCollider::verletDistance)
+      .def_property_readonly("searches", &AabbCollider::searches);
   py::class_<InteractionLoop, Engine, std::shared_ptr<InteractionLoop>>(m, "InteractionLoop")
       .def(py::init<>())
       .def_readwrite("geom", &InteractionLoop::geom)

@@ -119,7 +119,9 @@ def ForceResetter(**kw):
 
 
 def AabbCollider(**kw):
-    """Broad phase on a uniform grid of bounding boxes (margin [m])."""
+    """Broad phase on a uniform grid of bounding boxes (margin [m]); verletDistance [m] > 0
+    keeps the pairs of boxes grown that much more until a body leaves its grown box (the same
+    contacts, fewer searches; `searches` counts them)."""
     return _configured(_capnmm.AabbCollider(), "AabbCollider", kw)
 
 
