@@ -16,6 +16,7 @@ GRAVITY = 9.81
 GRAIN_MAT = dict(young=10e9, poisson=0.3, density=2650, frictionAngle=math.radians(25))
 BOX_MAT = dict(young=200e9, poisson=0.3, density=9000, frictionAngle=0.0)   # Table 2
 DAMPING = 0.5                      # Cundall's local damping, rigid modes apart (doc/study.md)
+RELAXATIONS = ("damped", "fire")   # Cundall damping DAMPING, or FIRE without it (doc/integrator.md)
 STEP_SCALE = 100                   # time step / critical step, by selective density scaling
 TOLERANCE = 1e-4                   # unbalanced force at equilibrium ...
 CALM_CHECKS = 3                    # ... at this many checks in a row; or else a plate
@@ -46,10 +47,13 @@ class Compression:
     on top, gravity, and (wet) the capillary water at a held suction re-solved every
     WATER_PERIOD steps. Stages: settle (no load) to equilibrium, ramp the plate's load to
     PRESSURE, hold it to equilibrium (or `hold_max` steps, default SCHEDULE's); the settlement
-    is the plate's descent after settling."""
+    is the plate's descent after settling. relaxation: "damped" (Cundall damping DAMPING on
+    rigid modes and deformation apart) or "fire" (FIRE relaxation, no damping)."""
 
     def __init__(self, polygons, width, height, spacing, grain_angle, wall_angle, suction,
-                 contact_tolerance, quick, hold_max=None):
+                 contact_tolerance, quick, hold_max=None, relaxation="damped"):
+        if relaxation not in RELAXATIONS:
+            raise ValueError(f"relaxation: one of {RELAXATIONS} (got {relaxation!r})")
         from capnmm import (O, AabbCollider, CapillaryEngine, ForceResetter, Grain, GrainMat,
                             Ig2_Polygon_Polygon_VertexEdgeGeom, InteractionLoop,
                             Ip2_GrainMat_GrainMat_ContactPhys,
@@ -83,7 +87,9 @@ class Compression:
                 suction=suction, poreArea=pore, updatePeriod=WATER_PERIOD,
                 domain=specimen_domain(width, height), contactTolerance=contact_tolerance)
             engines.append(self.capillary)
-        engines.append(NmmIntegrator(damping=DAMPING, rigidModeDamping=True))
+        fire = relaxation == "fire"
+        engines.append(NmmIntegrator(damping=0.0 if fire else DAMPING, rigidModeDamping=True,
+                                     fire=fire))
         O.engines = engines
         O.gravity = (0, -GRAVITY)
         self.critical_step = O.criticalTimeStep()
