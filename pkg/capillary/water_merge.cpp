@@ -45,10 +45,12 @@ WaterModel::FinalWater WaterModel::finalWater(const Distribution& d) const {
   IntPaths rest;
   for (const auto& cluster : d.clusters) {
     if (standsAlone(d, cluster)) {
-      // A half bridge's arc may bulge across its neck, and its ring cross itself.
-      const IntPaths water = unite({frame_->toPath(fineRing(d, cluster.front()))});
-      for (IntRegion& r : regions(water)) out.regions.push_back(std::move(r));
-      out.paths.insert(out.paths.end(), water.begin(), water.end());
+      // A half bridge's arc may bulge across its neck, and its ring cross itself: its regions
+      // are those of the ring's union (one Clipper pass).
+      for (IntRegion& r : regions({frame_->toPath(fineRing(d, cluster.front()))})) {
+        for (auto& p : r.paths()) out.paths.push_back(std::move(p));
+        out.regions.push_back(std::move(r));
+      }
     } else {
       for (auto& p : clusterWater(d, cluster, false)) rest.push_back(std::move(p));
     }
