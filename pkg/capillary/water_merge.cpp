@@ -43,7 +43,8 @@ WaterModel::FinalWater WaterModel::finalWater(const Distribution& d) const {
   // water is united, its throat slits and round-off seams closed (they are not air).
   FinalWater out;
   IntPaths rest;
-  for (const auto& cluster : d.clusters) {
+  for (std::size_t c = 0; c < d.clusters.size(); ++c) {
+    const std::vector<int>& cluster = d.clusters[c];
     if (standsAlone(d, cluster)) {
       // A half bridge's arc may bulge across its neck, and its ring cross itself: its regions
       // are those of the ring's union (one Clipper pass).
@@ -52,7 +53,7 @@ WaterModel::FinalWater WaterModel::finalWater(const Distribution& d) const {
         out.regions.push_back(std::move(r));
       }
     } else {
-      for (auto& p : clusterWater(d, cluster, false)) rest.push_back(std::move(p));
+      for (auto& p : clusterWater(d, c, false)) rest.push_back(std::move(p));
     }
   }
   for (const IntRegion& pocket : d.filled)

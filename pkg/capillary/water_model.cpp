@@ -305,24 +305,30 @@ std::vector<int> WaterModel::findIntruders(const Bridge& b) const {
   return out;
 }
 
-IntPaths WaterModel::clusterWater(const Distribution& d, const std::vector<int>& cluster,
+IntPaths WaterModel::clusterWater(const Distribution& d, std::size_t cluster,
                                   bool inDomain) const {
-  IntPaths rings, solids;
+  if (d.clusterUnions.empty()) d.clusterUnions.resize(d.clusters.size());
+  std::optional<IntPaths>& water = d.clusterUnions[cluster];
   bool inside = true;
-  for (int k : cluster) {
-    const Bridge& b = d.bridges[static_cast<std::size_t>(k)];
-    rings.push_back(frame_->toPath(fineRing(d, k)));
-    inside = inside && insideDomain(b.chords);
-    for (int body : b.intruders)
-      solids.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(body)].shape.vertices()));
+  for (int k : d.clusters[cluster])
+    inside = inside && insideDomain(d.bridges[static_cast<std::size_t>(k)].chords);
+  if (!water) {
+    IntPaths rings, solids;
+    for (int k : d.clusters[cluster]) {
+      const Bridge& b = d.bridges[static_cast<std::size_t>(k)];
+      rings.push_back(frame_->toPath(fineRing(d, k)));
+      for (int body : b.intruders)
+        solids.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(body)].shape.vertices()));
+    }
+    water = solids.empty() ? unite(rings) : subtract(unite(rings), solids);
   }
-  IntPaths water = solids.empty() ? unite(rings) : subtract(unite(rings), solids);
-  return inside || !inDomain ? water : intersect(water, domain_);
+  return inside || !inDomain ? *water : intersect(*water, domain_);
 }
 
-Real WaterModel::clusterArea(const Distribution& d, const std::vector<int>& cluster) const {
-  if (cluster.size() == 1) {
-    const Bridge& b = d.bridges[static_cast<std::size_t>(cluster.front())];
+Real WaterModel::clusterArea(const Distribution& d, std::size_t cluster) const {
+  const std::vector<int>& members = d.clusters[cluster];
+  if (members.size() == 1) {
+    const Bridge& b = d.bridges[static_cast<std::size_t>(members.front())];
     if (insideDomain(b.chords) && b.intruders.empty()) return b.area;
   }
   return frame_->area(clusterWater(d, cluster));
@@ -505,17 +511,18 @@ WaterModel::Distribution WaterModel::distributeOnce(Real radius,
   d.bridges = std::move(bridges);
   d.joined.assign(d.bridges.size(), 0);
   clusterOverlaps(d);
-  for (const auto& cluster : d.clusters) {
-    const Real area = clusterArea(d, cluster);
+  for (std::size_t c = 0; c < d.clusters.size(); ++c) {
+    const Real area = clusterArea(d, c);
     d.area += area;
-    if (poreIsEnclosure_) d.openArea += area - enclosedPart(d, cluster, area, radius);
+    if (poreIsEnclosure_) d.openArea += area - enclosedPart(d, c, area, radius);
   }
   fillPores(radius, d);
   return d;
 }
 
-Real WaterModel::enclosedPart(const Distribution& d, const std::vector<int>& cluster, Real area,
+Real WaterModel::enclosedPart(const Distribution& d, std::size_t c, Real area,
                               Real radius) const {
+  const std::vector<int>& cluster = d.clusters[c];
   const auto& cells = cells_->cells();
   const bool straddles = std::any_of(cluster.begin(), cluster.end(), [&](int k) {
     const Meniscus& m = d.bridges[static_cast<std::size_t>(k)].menisci.front();
@@ -540,7 +547,7 @@ Real WaterModel::enclosedPart(const Distribution& d, const std::vector<int>& clu
   for (int c : cells_->cellsNear(box))
     if (!cells[static_cast<std::size_t>(c)].open)
       for (const auto& p : cells[static_cast<std::size_t>(c)].region.paths()) enclosed.push_back(p);
-  return enclosed.empty() ? 0 : frame_->area(intersect(clusterWater(d, cluster), enclosed));
+  return enclosed.empty() ? 0 : frame_->area(intersect(clusterWater(d, c), enclosed));
 }
 
 WaterModel::Distribution WaterModel::distribute(Real radius) const {
@@ -585,12 +592,13 @@ CapillaryResult WaterModel::evaluate(Real radius) const {
       out.water.push_back(std::move(w));
     }
   };
-  for (const auto& cluster : d.clusters) {
+  for (std::size_t c = 0; c < d.clusters.size(); ++c) {
+    const std::vector<int>& cluster = d.clusters[c];
     const Bridge& b = d.bridges[static_cast<std::size_t>(cluster.front())];
     if (cluster.size() == 1 && insideDomain(b.chords) && b.intruders.empty())
       out.water.push_back({fineRing(d, cluster.front()), {}});
     else
-      addRegions(clusterWater(d, cluster));
+      addRegions(clusterWater(d, c));
   }
   for (const auto& pocket : d.filled)
     addRegions(domainShape_ ? intersect(pocket.paths(), domain_) : pocket.paths());

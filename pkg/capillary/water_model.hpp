@@ -60,13 +60,15 @@ class WaterModel {
     std::optional<WaterBoundary> boundary;  ///< of the final water, once closeFreeBoundary has it
     /// Bridge polygons, built on first use: fine for areas and output, coarse for pockets.
     mutable std::vector<Ring> fineRings, coarseRings;
+    /// Per cluster, its water before clipping to the domain (clusterWater), built on first use.
+    mutable std::vector<std::optional<IntPaths>> clusterUnions;
   };
   const Ring& fineRing(const Distribution& d, int bridge) const;
   const Ring& coarseRing(const Distribution& d, int bridge) const;
   Distribution distribute(Real radius) const;
   Distribution distributeOnce(Real radius, std::vector<Bridge> bridges) const;
   /// Of a cluster's water, the part inside the cells that bodies enclose [m^2].
-  Real enclosedPart(const Distribution& d, const std::vector<int>& cluster, Real area,
+  Real enclosedPart(const Distribution& d, std::size_t cluster, Real area,
                     Real radius) const;
   /// The band between two bodies that touch within the contact tolerance (from one end of the
   /// contact to the other), on the frame's grid.
@@ -76,11 +78,11 @@ class WaterModel {
   const PairNeck& neck(int i, int j) const;
   std::vector<Bridge> findBridges(Real radius) const;
   void clusterOverlaps(Distribution& d) const;
-  Real clusterArea(const Distribution& d, const std::vector<int>& cluster) const;
+  /// Of d.clusters[cluster]:
+  Real clusterArea(const Distribution& d, std::size_t cluster) const;
   /// A cluster's water: the union of its bridges less the bodies that intrude, clipped to the
-  /// domain if `inDomain`.
-  IntPaths clusterWater(const Distribution& d, const std::vector<int>& cluster,
-                        bool inDomain = true) const;
+  /// domain if `inDomain` (the union is kept in d.clusterUnions).
+  IntPaths clusterWater(const Distribution& d, std::size_t cluster, bool inDomain = true) const;
   /// Bodies other than its own two that reach into a bridge's region.
   std::vector<int> findIntruders(const Bridge& b) const;
   /// Cells whose air is one pocket (joined by throats no bridge closes).
