@@ -1,6 +1,6 @@
 # Tests: every tests/cpp/**/test_*.cpp goes into one GoogleTest executable, capnmm_tests (each
-# TEST is its own ctest test); tests/python is one ctest test that runs pytest against the
-# freshly built package and CLI. New files are picked up by the globs on the next build.
+# TEST is its own ctest test); each tests/python/test_*.py is one ctest test that runs pytest on
+# it against the freshly built package and CLI. New files are picked up by the globs on the next build.
 find_package(GTest REQUIRED)
 
 file(GLOB_RECURSE CAPNMM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/test_*.cpp)
@@ -14,15 +14,21 @@ include(GoogleTest)
 gtest_discover_tests(capnmm_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_MODE PRE_TEST
                      DISCOVERY_TIMEOUT 60)
 
-add_test(NAME python.pytest
-         COMMAND ${Python_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/python -q
-                 -p no:cacheprovider
-         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(
-  python.pytest
-  PROPERTIES ENVIRONMENT
-             "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CAPNMM_CLI=$<TARGET_FILE:capnmm_cli>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
-             TIMEOUT 3600)
+# One ctest test per tests/python/test_*.py file (python.<file>), so that ctest reports each,
+# runs them side by side (-j) and gives each its own generous limit (the longest, the quick
+# specimens study, takes about 11 minutes on an idle core).
+file(GLOB CAPNMM_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+foreach(test_file ${CAPNMM_PYTHON_TESTS})
+  get_filename_component(test_name ${test_file} NAME_WE)
+  add_test(NAME python.${test_name}
+           COMMAND ${Python_EXECUTABLE} -m pytest ${test_file} -q -p no:cacheprovider
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(
+    python.${test_name}
+    PROPERTIES ENVIRONMENT
+               "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CAPNMM_CLI=$<TARGET_FILE:capnmm_cli>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
+               TIMEOUT 3600)
+endforeach()
 
 # Benchmarks (not tests): tests/bench/, results in doc/benchmarks.md.
 add_executable(capnmm_bench_capillary ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_capillary.cpp)

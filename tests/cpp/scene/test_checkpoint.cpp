@@ -129,7 +129,10 @@ std::shared_ptr<CapillaryEngine> bridge(Scene& scene) {
 // Runs 100 steps, saves, runs 60 more; a second scene loads the file and runs the same 60:
 // the same DOFs, solves and last result.
 void expectCapillaryResume(const std::function<void(CapillaryEngine&)>& control) {
-  const auto path = std::filesystem::temp_directory_path() / "capnmm_capillary_checkpoint.json";
+  // One file per test: ctest may run the tests that share this function at the same time.
+  const auto path = std::filesystem::temp_directory_path() /
+                    (std::string("capnmm_capillary_checkpoint_") +
+                     ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".json");
   Scene a;
   auto capA = bridge(a);
   control(*capA);
