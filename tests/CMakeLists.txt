@@ -11,8 +11,11 @@ set_target_properties(capnmm_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CAPNMM_
 
 include(GoogleTest)
 # PRE_TEST: list the tests when ctest runs, so a crashing test binary cannot break the build.
+# One OpenMP thread per test (OMP_NUM_THREADS=1; a test that needs more sets them): ctest -j runs
+# tests side by side, and OpenMP threads waiting at a loop's end on a core another test holds
+# spin, which made a 4-minute test take over 15.
 gtest_discover_tests(capnmm_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_MODE PRE_TEST
-                     DISCOVERY_TIMEOUT 60)
+                     DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 
 # One ctest test per tests/python/test_*.py file (python.<file>), so that ctest reports each,
 # runs them side by side (-j) and gives each its own generous limit (the longest, the quick
@@ -26,7 +29,7 @@ foreach(test_file ${CAPNMM_PYTHON_TESTS})
   set_tests_properties(
     python.${test_name}
     PROPERTIES ENVIRONMENT
-               "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CAPNMM_CLI=$<TARGET_FILE:capnmm_cli>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
+               "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CAPNMM_CLI=$<TARGET_FILE:capnmm_cli>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1;OMP_NUM_THREADS=1"
                TIMEOUT 3600)
 endforeach()
 
