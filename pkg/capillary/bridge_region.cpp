@@ -15,24 +15,9 @@ namespace {
 // Largest angle between the arc samples used to detect fused menisci [rad].
 constexpr Real kSampleStep = 0.1;
 
-// Squared distance from v to the box [lo, hi] (0 inside) [m^2].
-Real squaredDistanceToBox(const Vec2& v, const Vec2& lo, const Vec2& hi) {
-  const Real dx = std::max({lo.x() - v.x(), Real(0), v.x() - hi.x()});
-  const Real dy = std::max({lo.y() - v.y(), Real(0), v.y() - hi.y()});
-  return dx * dx + dy * dy;
-}
-
-// Whether the boxes of segments ab and cd, grown by pad, overlap.
-bool segmentBoxesMeet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, Real pad) {
-  return std::min(a.x(), b.x()) - pad <= std::max(c.x(), d.x()) &&
-         std::min(c.x(), d.x()) - pad <= std::max(a.x(), b.x()) &&
-         std::min(a.y(), b.y()) - pad <= std::max(c.y(), d.y()) &&
-         std::min(c.y(), d.y()) - pad <= std::max(a.y(), b.y());
-}
-
 // Whether segment ab's box, grown by pad, meets box.
 bool segmentMeetsBox(const Vec2& a, const Vec2& b, const Aabb& box, Real pad) {
-  return segmentBoxesMeet(a, b, box.lo, box.hi, pad);
+  return Aabb::ofSegment(a, b).inflated(pad).overlaps(box);
 }
 
 // A length [m] above the round-off of any distance or crossing computed from p's and q's
@@ -55,7 +40,7 @@ void closestVertexEdge(const ConvexPolygon& p, const BoundaryWalk& pw, const Con
   const std::size_t n = p.size(), m = q.size();
   std::vector<std::pair<Real, std::size_t>> order(n);
   for (std::size_t i = 0; i < n; ++i)
-    order[i] = {squaredDistanceToBox(p.vertex(i), q.aabb().lo, q.aabb().hi), i};
+    order[i] = {q.aabb().squaredDistance(p.vertex(i)), i};
   std::sort(order.begin(), order.end());
   auto bound = [&] {
     const Real reach = std::sqrt(best) + pad;
@@ -69,7 +54,7 @@ void closestVertexEdge(const ConvexPolygon& p, const BoundaryWalk& pw, const Con
     for (std::size_t j = 0; j < m; ++j) {
       const Vec2& a = q.vertex(j);
       const Vec2& b = q.vertex(j + 1);
-      if (squaredDistanceToBox(v, a.cwiseMin(b), a.cwiseMax(b)) > limit) continue;
+      if (Aabb::ofSegment(a, b).squaredDistance(v) > limit) continue;
       const Vec2 e = b - a;
       const Real t = std::clamp((v - a).dot(e) / e.squaredNorm(), Real(0), Real(1));
       const Vec2 c = a + t * e;
@@ -112,7 +97,7 @@ std::vector<Crossing> bandCrossings(const ConvexPolygon& p, const BoundaryWalk& 
     for (std::size_t k = 0; k < pushed.size(); ++k) {
       const Vec2& c = pushed[k];
       const Vec2& d = pushed[(k + 1) % pushed.size()];
-      if (!segmentBoxesMeet(p.vertex(i), p.vertex(i + 1), c, d, pad)) continue;
+      if (!segmentMeetsBox(p.vertex(i), p.vertex(i + 1), Aabb::ofSegment(c, d), pad)) continue;
       for (const Vec2& x : intersectSegments(p.vertex(i), p.vertex(i + 1), c, d, 0.0))
         out.push_back(
             {x, pw.atEdgePoint(i, x), (p.vertex(i + 1) - p.vertex(i)).dot(q.normal(k)) < 0});
@@ -162,8 +147,8 @@ PairNeck computeNeck(const ConvexPolygon& first, const BoundaryWalk& firstWalk,
   for (std::size_t i = 0; boxesMeet && i < first.size(); ++i) {
     if (!segmentMeetsBox(first.vertex(i), first.vertex(i + 1), second.aabb(), pad)) continue;
     for (std::size_t j = 0; j < second.size(); ++j) {
-      if (!segmentBoxesMeet(first.vertex(i), first.vertex(i + 1), second.vertex(j),
-                            second.vertex(j + 1), pad))
+      if (!segmentMeetsBox(first.vertex(i), first.vertex(i + 1),
+                           Aabb::ofSegment(second.vertex(j), second.vertex(j + 1)), pad))
         continue;
       const auto hits = intersectSegments(first.vertex(i), first.vertex(i + 1), second.vertex(j),
                                           second.vertex(j + 1), 0.0);

@@ -20,6 +20,17 @@ struct Aabb {
   void include(const Vec2& p) { lo = lo.cwiseMin(p), hi = hi.cwiseMax(p); }
   /// Grows the box to contain b.
   void include(const Aabb& b) { lo = lo.cwiseMin(b.lo), hi = hi.cwiseMax(b.hi); }
+  /// True if b lies inside this box (boundaries may touch).
+  bool contains(const Aabb& b) const {
+    return lo.x() <= b.lo.x() && lo.y() <= b.lo.y() && b.hi.x() <= hi.x() && b.hi.y() <= hi.y();
+  }
+  /// Squared distance from p to the box (0 inside) [m^2].
+  Real squaredDistance(const Vec2& p) const {
+    const Vec2 out = (lo - p).cwiseMax(p - hi).cwiseMax(Vec2(0, 0));
+    return out.squaredNorm();
+  }
+  /// The box of segment ab.
+  static Aabb ofSegment(const Vec2& a, const Vec2& b) { return {a.cwiseMin(b), a.cwiseMax(b)}; }
 };
 
 /// Convex polygon with anticlockwise, distinct, strictly convex vertices [m].

@@ -41,7 +41,9 @@ struct FireSums {
   Real power = 0;          ///< sum f v [W/m]
   Real kinetic2 = 0;       ///< sum m v^2 (twice the kinetic energy) [J/m]
   Real forceOverMass = 0;  ///< sum f^2 / m [N^2/(m kg)]
-  void add(Real v, Real m, Real f) { power += f * v, kinetic2 += m * v * v, forceOverMass += f * f / m; }
+  void add(Real v, Real m, Real f) {
+    power += f * v, kinetic2 += m * v * v, forceOverMass += f * f / m;
+  }
   void add(const FireSums& o) {
     power += o.power, kinetic2 += o.kinetic2, forceOverMass += o.forceOverMass;
   }

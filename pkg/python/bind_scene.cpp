@@ -335,10 +335,14 @@ void bindEngines(py::module_& m) {
           [](NmmIntegrator& e, bool on) { e.fire.enabled = on; })
       .def_property(
           "fireAlphaStart", [](const NmmIntegrator& e) { return e.fire.alphaStart; },
-          [](NmmIntegrator& e, Real a) { setFire(e, [a](FireParameters& p) { p.alphaStart = a; }); })
+          [](NmmIntegrator& e, Real a) {
+            setFire(e, [a](FireParameters& p) { p.alphaStart = a; });
+          })
       .def_property(
           "fireAlphaShrink", [](const NmmIntegrator& e) { return e.fire.alphaShrink; },
-          [](NmmIntegrator& e, Real a) { setFire(e, [a](FireParameters& p) { p.alphaShrink = a; }); })
+          [](NmmIntegrator& e, Real a) {
+            setFire(e, [a](FireParameters& p) { p.alphaShrink = a; });
+          })
       .def_property(
           "fireDelay", [](const NmmIntegrator& e) { return e.fire.delay; },
           [](NmmIntegrator& e, long n) { setFire(e, [n](FireParameters& p) { p.delay = n; }); })

@@ -10,15 +10,6 @@
 
 namespace capnmm {
 
-namespace {
-
-bool contains(const Aabb& outer, const Aabb& inner) {
-  return outer.lo.x() <= inner.lo.x() && outer.lo.y() <= inner.lo.y() &&
-         inner.hi.x() <= outer.hi.x() && inner.hi.y() <= outer.hi.y();
-}
-
-}  // namespace
-
 void AabbCollider::action(Scene& scene) {
   if (!std::isfinite(margin) || margin < 0)
     throw inputError("margin: must be a finite number >= 0 (got ", margin, " m)");
@@ -34,7 +25,7 @@ void AabbCollider::action(Scene& scene) {
                searchedBodies_.size() == bodies.size();
   for (std::size_t i = 0; valid && i < bodies.size(); ++i)
     valid = searchedBodies_[i] == bodies[i].get() &&
-            contains(searchedBoxes_[i], bodies[i]->bound());
+            searchedBoxes_[i].contains(bodies[i]->bound());
   if (valid) return;  // every body inside its searched box: the pairs still cover all overlaps
   searchedBodies_.clear();
   searchedBoxes_.clear();

@@ -68,9 +68,11 @@ TEST(VerletCollider, SameRunBitForBitWithFewerSearches) {
     EXPECT_EQ((s.u - t.u).cwiseAbs().maxCoeff(), 0.0) << "body " << b;
     EXPECT_EQ((s.v - t.v).cwiseAbs().maxCoeff(), 0.0) << "body " << b;
   }
-  std::printf("verlet collider (dt %.2e s): %ld searches in %ld steps; at most %zu contacts, %zu pairs "
-              "(every step) / %zu (kept)\n",
-              verlet.timeStep(), kept->searches(), verlet.iter, mostContacts, mostPairsEvery, mostPairsKept);
+  std::printf(
+      "verlet collider (dt %.2e s): %ld searches in %ld steps; at most %zu contacts, %zu pairs "
+      "(every step) / %zu (kept)\n",
+      verlet.timeStep(), kept->searches(), verlet.iter, mostContacts, mostPairsEvery,
+      mostPairsKept);
   EXPECT_GT(mostContacts, 10u);  // the grains did collide
   EXPECT_GT(kept->searches(), 1);  // grains left their searched boxes: the list was renewed
   EXPECT_LT(kept->searches(), verlet.iter / 10);
