@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 
 #include "geometry/circle_geometry.hpp"
@@ -28,15 +29,11 @@ Real roundOffPad(const ConvexPolygon& p, const ConvexPolygon& q) {
   return 1e-12 * m;
 }
 
-// The closest vertex-edge pair of p's vertices against q's edges, improving `best` (squared
-// distance [m^2]) and `out`. The result is that of testing every pair in the order (vertex,
-// edge) and keeping the first strictly closer one: the vertices are visited nearest q's box
-// first, a tie keeps the smaller (vertex, edge) index pair, and a vertex or edge is skipped only
-// when its box distance exceeds the best distance by more than `pad` (so it cannot be closer or
-// tie even at round-off).
-void closestVertexEdge(const ConvexPolygon& p, const BoundaryWalk& pw, const ConvexPolygon& q,
-                       const BoundaryWalk& qw, bool pIsFirst, Real pad, Real& best,
-                       NeckPoint& out) {
+// The squared distance [m^2] of the closest vertex-edge pair of p's vertices against q's edges,
+// if below `best`: vertices are visited nearest q's box first, and a vertex or edge is skipped
+// when its box distance exceeds the best distance so far by more than `pad`.
+Real closestVertexEdgeDistance(const ConvexPolygon& p, const ConvexPolygon& q, Real pad,
+                               Real best) {
   const std::size_t n = p.size(), m = q.size();
   std::vector<std::pair<Real, std::size_t>> order(n);
   for (std::size_t i = 0; i < n; ++i)
@@ -47,7 +44,6 @@ void closestVertexEdge(const ConvexPolygon& p, const BoundaryWalk& pw, const Con
     return reach * reach;
   };
   Real limit = bound();
-  std::size_t bestI = n, bestJ = m;  // indices of this call's best pair (none yet)
   for (const auto& [boxDistance, i] : order) {
     if (boxDistance > limit) break;
     const Vec2& v = p.vertex(i);
@@ -57,18 +53,35 @@ void closestVertexEdge(const ConvexPolygon& p, const BoundaryWalk& pw, const Con
       if (Aabb::ofSegment(a, b).squaredDistance(v) > limit) continue;
       const Vec2 e = b - a;
       const Real t = std::clamp((v - a).dot(e) / e.squaredNorm(), Real(0), Real(1));
-      const Vec2 c = a + t * e;
-      const Real d = (v - c).squaredNorm();
-      const bool earlier = bestI < n && std::make_pair(i, j) < std::make_pair(bestI, bestJ);
-      if (d < best || (d == best && earlier)) {
-        best = d;
-        limit = bound();
-        bestI = i, bestJ = j;
-        const Real sv = pw.atVertex(i), sc = qw.atEdgePoint(j, c);
-        out = pIsFirst ? NeckPoint{v, c, sv, sc} : NeckPoint{c, v, sc, sv};
-      }
+      const Real d = (v - (a + t * e)).squaredNorm();
+      if (d < best) best = d, limit = bound();
     }
   }
+  return best;
+}
+
+// The first vertex-edge pair, in index order (vertex, then edge), of p's vertices against q's
+// edges closer than sqrt(limit): the neck point, with its squared distance [m^2].
+std::optional<std::pair<NeckPoint, Real>> firstVertexEdgeWithin(
+    const ConvexPolygon& p, const BoundaryWalk& pw, const ConvexPolygon& q,
+    const BoundaryWalk& qw, bool pIsFirst, Real limit) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2& v = p.vertex(i);
+    if (q.aabb().squaredDistance(v) > limit) continue;
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      const Vec2& a = q.vertex(j);
+      const Vec2& b = q.vertex(j + 1);
+      if (Aabb::ofSegment(a, b).squaredDistance(v) > limit) continue;
+      const Vec2 e = b - a;
+      const Real t = std::clamp((v - a).dot(e) / e.squaredNorm(), Real(0), Real(1));
+      const Vec2 c = a + t * e;
+      const Real d = (v - c).squaredNorm();
+      if (d > limit) continue;
+      const Real sv = pw.atVertex(i), sc = qw.atEdgePoint(j, c);
+      return std::make_pair(pIsFirst ? NeckPoint{v, c, sv, sc} : NeckPoint{c, v, sc, sv}, d);
+    }
+  }
+  return std::nullopt;
 }
 
 // A crossing of p's boundary with q's: the point, p's boundary parameter there, and whether
@@ -168,12 +181,17 @@ PairNeck computeNeck(const ConvexPolygon& first, const BoundaryWalk& firstWalk,
     return neck;
   }
   neck.points.clear();
+  // The closest vertex-edge pair. Parallel faces are closest all along their common stretch:
+  // of the pairs within round-off of the least distance, the first in index order (first's
+  // vertices, then second's) is the neck, so that round-off never moves it along the gap.
   Real best = std::numeric_limits<Real>::infinity();
-  NeckPoint closest;
-  closestVertexEdge(first, firstWalk, second, secondWalk, true, pad, best, closest);
-  closestVertexEdge(second, secondWalk, first, firstWalk, false, pad, best, closest);
-  neck.points.push_back(closest);
-  neck.gap = std::sqrt(best);
+  best = closestVertexEdgeDistance(first, second, pad, best);
+  best = closestVertexEdgeDistance(second, first, pad, best);
+  const Real reach = std::sqrt(best) + pad;
+  auto pick = firstVertexEdgeWithin(first, firstWalk, second, secondWalk, true, reach * reach);
+  if (!pick) pick = firstVertexEdgeWithin(second, secondWalk, first, firstWalk, false, reach * reach);
+  neck.points.push_back(pick->first);
+  neck.gap = std::sqrt(pick->second);
   return neck;
 }
 

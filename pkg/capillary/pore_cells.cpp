@@ -13,7 +13,7 @@ namespace capnmm {
 ClipperLib::Path slitAcross(const Vec2& a, const Vec2& b, const Vec2& fallback,
                             const IntegerFrame& frame) {
   const Real unit = 1 / frame.toUnits(1);
-  const Vec2 along = (b - a).squaredNorm() > 0 ? Vec2(b - a) : fallback;
+  const Vec2 along = (b - a).norm() > kThroatSlitHalfWidth * unit ? Vec2(b - a) : fallback;
   const Vec2 d = along.normalized(), w = perpLeft(d) * (kThroatSlitHalfWidth * unit);
   const Vec2 over = d * (kThroatSlitHalfWidth * unit);
   return frame.toPath({a - over - w, b + over - w, b + over + w, a - over + w});
@@ -115,7 +115,11 @@ PoreCells::PoreCells(const std::vector<CapillaryBody>& bodies, const std::vector
   }
 
   const ClipperLib::IntPoint lo = frame.toInt(extent.lo), hi = frame.toInt(extent.hi);
+  // Slivers of void that round-off leaves along contacts and slits are no pores.
+  const Real sliver = 1e-12 * (extent.hi - extent.lo).squaredNorm();
   for (IntRegion& r : regions(slits.empty() ? voidPaths : subtract(voidPaths, slits))) {
+    const Real area = frame.area(r.paths());
+    if (area < sliver) continue;
     PoreCell cell;
     cell.box = {frame.toReal(r.outer[0]), frame.toReal(r.outer[0])};
     for (const auto& p : r.outer) {
@@ -123,7 +127,7 @@ PoreCells::PoreCells(const std::vector<CapillaryBody>& bodies, const std::vector
       cell.box.include(q);
       if ((p.X <= lo.X || p.Y <= lo.Y || p.X >= hi.X || p.Y >= hi.Y)) cell.open = true;
     }
-    cell.area = frame.area(r.paths());
+    cell.area = area;
     std::tie(cell.deepPoint, cell.depth) = deepestPoint(r, frame, cell.box);
     cell.region = std::move(r);
     cells_.push_back(std::move(cell));

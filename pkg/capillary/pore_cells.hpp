@@ -21,7 +21,8 @@ namespace capnmm {
 constexpr double kThroatSlitHalfWidth = 8;
 
 /// A thin cut across the segment (a, b), reaching kThroatSlitHalfWidth past both ends; a
-/// segment of zero length is cut along `fallback` [grid units].
+/// segment shorter than that half width (bodies that touch: its direction is round-off) is cut
+/// along `fallback` [grid units].
 ClipperLib::Path slitAcross(const Vec2& a, const Vec2& b, const Vec2& fallback,
                             const IntegerFrame& frame);
 

@@ -47,6 +47,14 @@ IntPaths closeGaps(const IntPaths& a, double units) {
   return out;
 }
 
+IntPaths thicken(const Path& line, double units) {
+  IntPaths out;
+  ClipperOffset offset;
+  offset.AddPath(line, jtMiter, etOpenButt);
+  offset.Execute(out, units);
+  return out;
+}
+
 IntPaths offsetRound(const IntPaths& a, double delta, double sagitta) {
   IntPaths out;
   ClipperOffset offset(2.0, sagitta);

@@ -43,6 +43,10 @@ IntPaths intersect(const IntPaths& a, const IntPaths& b);
 /// 2 `units` apart join, and nothing else moves by more than a few steps.
 IntPaths closeGaps(const IntPaths& a, double units);
 
+/// The band of half width `units` grid steps along an open polyline (square-cut ends at its
+/// first and last point).
+IntPaths thicken(const ClipperLib::Path& line, double units);
+
 /// The regions grown (delta > 0) or shrunk (delta < 0) by |delta| grid steps, with round
 /// corners polygonised to within `sagitta` grid steps of the circle.
 IntPaths offsetRound(const IntPaths& a, double delta, double sagitta);

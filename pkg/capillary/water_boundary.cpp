@@ -8,22 +8,26 @@ namespace capnmm {
 
 namespace {
 
-// The body whose boundary holds the edge (p, q), or -1.
+// The body whose boundary holds the edge (p, q) of a ring with the water on its left, or -1:
+// of the bodies within `tolerance` of it, the nearest one on its right (the solid side), else
+// the nearest one (an edge too short to have a direction). Where two bodies touch, both are
+// within the tolerance of an edge along their contact, and the side decides, not round-off.
 int solidUnder(const Vec2& p, const Vec2& q, const std::vector<CapillaryBody>& bodies,
                const AabbGrid& bodyGrid, Real tolerance) {
   Aabb box{p, p};
   box.include(q);
-  int best = -1;
-  Real bestMiss = tolerance;
+  int onRight = -1, nearest = -1;
+  Real rightMiss = tolerance, nearestMiss = tolerance;
   const Vec2 mid = 0.5 * (p + q);
   for (int k : bodyGrid.query(box.inflated(tolerance))) {
     const ConvexPolygon& shape = bodies[static_cast<std::size_t>(k)].shape;
     const Real miss =
         std::max({std::abs(shape.signedDistance(p)), std::abs(shape.signedDistance(q)),
                   std::abs(shape.signedDistance(mid))});
-    if (miss <= bestMiss) best = k, bestMiss = miss;
+    if (miss <= nearestMiss) nearest = k, nearestMiss = miss;
+    if (cross(q - p, shape.centroid() - p) < 0 && miss <= rightMiss) onRight = k, rightMiss = miss;
   }
-  return best;
+  return onRight >= 0 ? onRight : nearest;
 }
 
 // Body vertices strictly inside the segment (p, q), in order from p: Clipper drops a vertex
@@ -55,26 +59,30 @@ void splitRing(Ring ring, bool outer, const std::vector<CapillaryBody>& bodies,
   if ((signedArea(ring) > 0) != outer) std::reverse(ring.begin(), ring.end());
   // Only an edge with a vertex on a solid boundary can lie on one, or pass a body's vertex
   // (most vertices of a water ring are on its arcs).
-  std::vector<char> onSolid(ring.size(), 0);
-  for (std::size_t i = 0; i < ring.size(); ++i)
-    for (int k : bodyGrid.query(Aabb{ring[i], ring[i]}.inflated(tolerance)))
-      if (std::abs(bodies[static_cast<std::size_t>(k)].shape.signedDistance(ring[i])) <= tolerance)
-        onSolid[i] = 1;
+  // onBody: the nearest body within the tolerance of each vertex, or -1.
+  std::vector<int> onBody(ring.size(), -1);
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    Real nearest = tolerance;
+    for (int k : bodyGrid.query(Aabb{ring[i], ring[i]}.inflated(tolerance))) {
+      const Real miss = std::abs(bodies[static_cast<std::size_t>(k)].shape.signedDistance(ring[i]));
+      if (miss <= nearest) nearest = miss, onBody[i] = k;
+    }
+  }
   // An edge along the faces of two bodies in line is split where one face ends.
   Ring fine;
-  std::vector<int> solid;
+  std::vector<int> solid, fineOnBody;
   for (std::size_t i = 0; i < ring.size(); ++i) {
     const Vec2& p = ring[i];
     const Vec2& q = ring[(i + 1) % ring.size()];
-    if (!onSolid[i] && !onSolid[(i + 1) % ring.size()]) {
-      fine.push_back(p);
+    fine.push_back(p);
+    fineOnBody.push_back(onBody[i]);
+    if (onBody[i] < 0 && onBody[(i + 1) % ring.size()] < 0) {
       solid.push_back(-1);
       continue;
     }
     int body = solidUnder(p, q, bodies, bodyGrid, tolerance);
     std::vector<Vec2> between;
     if (body < 0) between = verticesOn(p, q, bodies, bodyGrid, tolerance);
-    fine.push_back(p);
     if (between.empty()) {
       solid.push_back(body);
       continue;
@@ -83,11 +91,25 @@ void splitRing(Ring ring, bool outer, const std::vector<CapillaryBody>& bodies,
     for (const Vec2& v : between) {
       solid.push_back(solidUnder(from, v, bodies, bodyGrid, tolerance));
       fine.push_back(v);
+      fineOnBody.push_back(-1);  // between solid edges
       from = v;
     }
     solid.push_back(solidUnder(from, q, bodies, bodyGrid, tolerance));
   }
-  ring = std::move(fine);
+  // A vertex on a body between two free edges: the free boundary touches the body at one point
+  // (two menisci that end at one corner of it). The chains end there, as at any contact: an
+  // edge of no length on the body marks it, whether or not Clipper kept a doubled vertex.
+  ring.clear();
+  std::vector<int> labels;
+  for (std::size_t k = 0, m = fine.size(); k < m; ++k) {
+    ring.push_back(fine[k]);
+    if (fineOnBody[k] >= 0 && solid[k] < 0 && solid[(k + m - 1) % m] < 0) {
+      labels.push_back(fineOnBody[k]);
+      ring.push_back(fine[k]);
+    }
+    labels.push_back(solid[k]);
+  }
+  solid = std::move(labels);
   const std::size_t n = ring.size();
   std::size_t first = n;
   for (std::size_t i = 0; i < n && first == n; ++i)

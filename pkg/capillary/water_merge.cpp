@@ -59,11 +59,15 @@ WaterModel::FinalWater WaterModel::finalWater(const Distribution& d) const {
   for (const IntRegion& pocket : d.filled)
     for (auto& p : pocket.paths()) rest.push_back(std::move(p));
   if (rest.empty()) return out;
-  // No water inside a body (the closing, or a region meeting a body along a contact, must not
-  // leave any there).
+  // No water inside a body or a contact band (the closing, or a region meeting a body along a
+  // contact, must not leave any there).
   IntPaths taken = d.drained;
-  for (int k : bodyGrid_->query(frame_->box(rest)))
+  const Aabb box = frame_->box(rest);
+  for (int k : bodyGrid_->query(box))
     taken.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(k)].shape.vertices()));
+  for (std::size_t k = 0; k < contactBands_.size(); ++k)
+    if (contactBandBoxes_[k].overlaps(box))
+      taken.insert(taken.end(), contactBands_[k].begin(), contactBands_[k].end());
   rest = subtract(closeGaps(unite(rest), 2 * kThroatSlitHalfWidth), taken);
   for (IntRegion& r : regions(rest)) out.regions.push_back(std::move(r));
   out.paths.insert(out.paths.end(), rest.begin(), rest.end());
@@ -87,7 +91,7 @@ void WaterModel::changeWater(const IntPaths& region, bool adds, Distribution& d)
     return;
   }
   joinBridgesNear(region, d);
-  for (IntRegion& r : regions(region)) d.filled.push_back(std::move(r));
+  addFilled(region, d);
 }
 
 Real WaterModel::enclosedArea(const IntPaths& water) const {
@@ -228,6 +232,9 @@ std::optional<WaterModel::WaterChange> WaterModel::singleBodyChange(const FreeCh
 
 void WaterModel::closeFreeBoundary(Real radius, Distribution& d) const {
   const Real tolerance = 1e-10 * lengthScale_;
+  // Filling the air that no disk reaches changes no disk's reach: a second fill, with nothing
+  // merged in between, would only fill what the polygonised reach misses.
+  bool filledAir = false;
   for (int round = 0; round < kMergeRounds; ++round) {
     if (std::all_of(d.clusters.begin(), d.clusters.end(),
                     [&](const auto& c) { return standsAlone(d, c); }) &&
@@ -258,10 +265,15 @@ void WaterModel::closeFreeBoundary(Real radius, Distribution& d) const {
       if (change->meniscus) d.merged.push_back(*change->meniscus);
       changed = true;
     }
-    if (!changed && (stuck.empty() || !fillAirWithoutDisk(stuck, water, radius, d))) {
+    if (changed) {
+      filledAir = false;
+      continue;
+    }
+    if (stuck.empty() || filledAir || !fillAirWithoutDisk(stuck, water, radius, d)) {
       d.boundary = std::move(boundary);
       return;
     }
+    filledAir = true;
   }
 }
 

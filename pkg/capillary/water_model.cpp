@@ -38,6 +38,7 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
   lengthScale_ = (all.hi - all.lo).norm();
   const Real cell = suggestedCellSize(boxes, 1e-6 * lengthScale_);
   typicalSize_ = cell;
+  sliverArea_ = 1e-12 * typicalSize_ * typicalSize_;
   bodyGrid_ = std::make_unique<AabbGrid>(boxes, cell);
   search_ = std::make_unique<MeniscusSearch>(bodies_, walks_, *bodyGrid_, lengthScale_);
 
@@ -64,7 +65,6 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
   for (const auto& b : boxes) grown.push_back(b.inflated(0.5 * cell));
   std::vector<PairNeck> gaps;
   std::vector<std::pair<int, int>> gapPairs;
-  IntPaths zones;
   for (auto [i, j] : AabbGrid(grown, cell).overlappingPairs()) {
     const PairNeck& n = neck(i, j);
     if (!n.overlapping) gaps.push_back(n), gapPairs.emplace_back(i, j);
@@ -75,10 +75,22 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
       for (const NeckPoint& p : n.points)
         contactCuts_.push_back(slitAcross(p.onFirst, p.onSecond, across, *frame_));
     }
-    if (n.overlapping && n.points.size() == 2) zones.push_back(contactZone(i, j, n));
+    if (n.overlapping && n.points.size() == 2) {
+      const ClipperLib::Path zone = contactZone(i, j, n);
+      // Faces that coincide bound a zone of no area, and round-off may leave a sliver of water
+      // there: the band also covers both faces to the width of a throat slit.
+      IntPaths band = thicken(zone, 2 * kThroatSlitHalfWidth);
+      band.push_back(zone);
+      contactBands_.push_back(unite(band));
+      contactBandBoxes_.push_back(frame_->box(contactBands_.back()));
+    }
   }
   // The band between faces closer than the contact tolerance is neither water nor air.
-  if (!zones.empty()) void_ = subtract(void_, unite(zones));
+  if (!contactBands_.empty()) {
+    IntPaths bands;
+    for (const IntPaths& band : contactBands_) bands.insert(bands.end(), band.begin(), band.end());
+    void_ = subtract(void_, unite(bands));
+  }
   cells_ = std::make_unique<PoreCells>(bodies_, gaps, gapPairs, void_, *frame_, extent_);
 
   if (options_.poreArea) {
@@ -182,8 +194,13 @@ std::vector<Bridge> WaterModel::findBridges(Real radius) const {
 
 namespace {
 
-bool stretchesOverlap(const WetStretch& a, const WetStretch& b, const BoundaryWalk& w) {
-  return w.ccwDistance(a.start, b.start) < a.length || w.ccwDistance(b.start, a.start) < b.length;
+// Stretches that meet end to end (two half bridges at a corner where three bodies meet) touch
+// exactly in exact arithmetic: within `tolerance` [m] they overlap, as the water they bound is
+// united anyway.
+bool stretchesOverlap(const WetStretch& a, const WetStretch& b, const BoundaryWalk& w,
+                      Real tolerance) {
+  return w.ccwDistance(a.start, b.start) < a.length + tolerance ||
+         w.ccwDistance(b.start, a.start) < b.length + tolerance;
 }
 
 bool meniscusInside(const Meniscus& m, const Bridge& other) {
@@ -248,7 +265,8 @@ void WaterModel::clusterOverlaps(Distribution& d) const {
         for (const WetStretch& wa : a.wet)
           for (const WetStretch& wb : b.wet)
             if (!overlap && wa.body == wb.body)
-              overlap = stretchesOverlap(wa, wb, walks_[static_cast<std::size_t>(wa.body)]);
+              overlap = stretchesOverlap(wa, wb, walks_[static_cast<std::size_t>(wa.body)],
+                                         1e-10 * lengthScale_);
         if (overlap) join(parent, k, g);
       }
     }
@@ -414,7 +432,9 @@ IntPaths WaterModel::pocketAir(const Distribution& d, const Pocket& pocket,
 
 bool WaterModel::anyDiskFits(const IntPaths& air, Real radius) const {
   const double units = frame_->toUnits(radius) * (1 - 1e-6);
-  for (const IntRegion& r : regions(air))
+  // Water of no width (a bridge's ring running out and back along a face) cuts the air into
+  // pieces that touch along a line: a closing by a few grid steps joins them again.
+  for (const IntRegion& r : regions(closeGaps(air, 2)))
     if (diskFits(r, units)) return true;
   return false;
 }
@@ -496,13 +516,18 @@ void WaterModel::fillPores(Real radius, Distribution& d) const {
     d.area += frame_->area(domainShape_ ? intersect(water, domain_) : water);
     for (int c : members) d.filledCell[static_cast<std::size_t>(c)] = 1;
     if (!water.empty()) joinBridgesNear(water, d);
-    for (IntRegion& r : regions(water)) d.filled.push_back(std::move(r));
+    addFilled(water, d);
     // Menisci facing the filled pocket now lie inside water.
     for (std::size_t k = 0; k < d.bridges.size(); ++k)
       for (std::size_t i = 0; i < airCell[k].size(); ++i)
         if (std::find(members.begin(), members.end(), airCell[k][i]) != members.end())
           d.fused[k][i] = 1;
   }
+}
+
+void WaterModel::addFilled(const IntPaths& water, Distribution& d) const {
+  for (IntRegion& r : regions(water))
+    if (frame_->area(r.paths()) >= sliverArea_) d.filled.push_back(std::move(r));
 }
 
 WaterModel::Distribution WaterModel::distributeOnce(Real radius,
@@ -582,11 +607,9 @@ CapillaryResult WaterModel::evaluate(Real radius) const {
   out.waterArea = d.area;
   out.poreArea = poreArea_;
   if (poreArea_) out.saturation = (out.waterArea - d.openArea) / *poreArea_;
-  // Clipper leaves slivers of round-off size where regions touch; they are not water.
-  const Real sliver = 1e-12 * typicalSize_ * typicalSize_;
   auto addRegions = [&](const IntPaths& paths) {
     for (const IntRegion& r : regions(paths)) {
-      if (frame_->area(r.paths()) < sliver) continue;
+      if (frame_->area(r.paths()) < sliverArea_) continue;
       WaterPolygon w{frame_->toRing(r.outer), {}};
       for (const auto& hole : r.holes) w.holes.push_back(frame_->toRing(hole));
       out.water.push_back(std::move(w));

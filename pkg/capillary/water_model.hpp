@@ -15,6 +15,7 @@
 //     over arcs that meet at cusps, one meniscus between its end bodies replaces them, water on
 //     one body alone drains, air that meets one body alone or that no air disk of radius r
 //     reaches fills;
+//     no water is left in the contact band of two touching bodies;
 //  7. forces (water_forces.hpp): from the boundary of the final water alone, suction on every
 //     wetted piece, tension at both ends of every free piece; they balance (doc/theory.md §6).
 #pragma once
@@ -99,6 +100,9 @@ class WaterModel {
   /// A point on the air side of a meniscus, to find the pore cell it faces.
   ClipperLib::IntPoint airProbe(const Meniscus& m) const;
   void fillPores(Real radius, Distribution& d) const;
+  /// Appends the regions of filled water to d.filled, less slivers of round-off size (Clipper
+  /// leaves them where regions touch; they are not water).
+  void addFilled(const IntPaths& water, Distribution& d) const;
   /// True if the air disk of radius r that touches both bodies of a surviving meniscus meets no
   /// body and no other bridge: then its pore still holds an air disk of radius r.
   bool airDiskIsClear(int bridge, const Meniscus& m, const Distribution& d,
@@ -161,10 +165,14 @@ class WaterModel {
   std::unique_ptr<MeniscusSearch> search_;
   Real lengthScale_ = 0;
   Real typicalSize_ = 0;
+  Real sliverArea_ = 0;  ///< water regions of less area are round-off [m^2]
   Aabb extent_;
   std::unique_ptr<IntegerFrame> frame_;
   IntPaths domain_, void_;
   IntPaths contactCuts_;  ///< slits across the ends of every contact: air does not pass there
+  /// Per contact, its zone and a band of a slit's width along both faces: never water.
+  std::vector<IntPaths> contactBands_;
+  std::vector<Aabb> contactBandBoxes_;  ///< of each contact band [m]
   std::unique_ptr<ConvexPolygon> domainShape_;
   std::unique_ptr<PoreCells> cells_;
   std::optional<Real> poreArea_;

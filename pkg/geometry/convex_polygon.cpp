@@ -10,18 +10,24 @@
 namespace capnmm {
 
 Real signedArea(const std::vector<Vec2>& ring) {
+  // About the first vertex: the terms are of the ring's size, not of its distance from the
+  // origin, and cancel no digits far from it.
   Real a = 0;
-  for (std::size_t i = 0, n = ring.size(); i < n; ++i) a += cross(ring[i], ring[(i + 1) % n]);
+  const std::size_t n = ring.size();
+  for (std::size_t i = 1; i + 1 < n; ++i) a += cross(ring[i] - ring[0], ring[i + 1] - ring[0]);
   return 0.5 * a;
 }
 
 Vec2 ringCentroid(const std::vector<Vec2>& ring) {
   Vec2 c(0, 0);
-  for (std::size_t k = 0, n = ring.size(); k < n; ++k) {
-    const Vec2 &a = ring[k], &b = ring[(k + 1) % n];
-    c += (a + b) * cross(a, b);
+  Real twiceArea = 0;
+  for (std::size_t k = 1, n = ring.size(); k + 1 < n; ++k) {
+    const Vec2 a = ring[k] - ring[0], b = ring[k + 1] - ring[0];
+    const Real w = cross(a, b);
+    c += (a + b) * w;
+    twiceArea += w;
   }
-  return c / (6 * signedArea(ring));
+  return ring[0] + c / (3 * twiceArea);
 }
 
 bool insideRing(const std::vector<Vec2>& ring, const Vec2& p) {
@@ -136,18 +142,15 @@ ConvexPolygon::ConvexPolygon(std::vector<Vec2> v, const std::string& label) {
   vertices_ = std::move(v);
   const std::size_t n = vertices_.size();
   area_ = signedArea(vertices_);
-  Vec2 c(0, 0);
+  centroid_ = ringCentroid(vertices_);
   aabb_ = {vertices_[0], vertices_[0]};
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2& p = vertices_[i];
-    const Vec2& q = vertices_[(i + 1) % n];
-    const Vec2 e = q - p;
+    const Vec2 e = vertices_[(i + 1) % n] - p;
     perimeter_ += e.norm();
     normals_.push_back(perpRight(e).normalized());
-    c += (p + q) * cross(p, q);
     aabb_.include(p);
   }
-  centroid_ = c / (6 * area_);
 }
 
 bool ConvexPolygon::containsStrictly(const Vec2& p, Real tol) const {
