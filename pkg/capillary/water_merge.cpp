@@ -9,6 +9,7 @@
 
 #include "capillary/water_forces.hpp"
 #include "capillary/water_model.hpp"
+#include "geometry/aabb_grid.hpp"
 #include "geometry/circle_geometry.hpp"
 
 namespace capnmm {
@@ -40,37 +41,95 @@ bool WaterModel::standsAlone(const Distribution& d, const std::vector<int>& clus
 
 WaterModel::FinalWater WaterModel::finalWater(const Distribution& d) const {
   // A bridge alone in its cluster, with every meniscus free, is its own region; the rest of the
-  // water is united, its throat slits and round-off seams closed (they are not air).
+  // water is united, its throat slits and round-off seams closed (they are not air), and no
+  // water is left inside a body, in a contact band or where stage 6 drained it. Pieces farther
+  // apart than the closing reaches are united group by group, and each group's result is kept
+  // for the next round: a round changes the water in a few groups only.
+  struct Piece {
+    long long key;   ///< kind (kClusterKind, ...) and index: what the piece is
+    IntPaths paths;  ///< its water, or the water it takes out
+    bool takes;      ///< drained water, subtracted
+    Aabb box;        ///< grown by the reach of the closing [m]
+  };
+  constexpr long long kClusterKind = 0, kFilledKind = 1LL << 40, kDrainedKind = 2LL << 40,
+                      kAloneKind = 3LL << 40;
+  // The closing grows by twice the slit half width with mitred corners (at most twice that),
+  // so pieces whose boxes are farther apart than four times it stay apart; a margin on top.
+  const Real reach = 8 * kThroatSlitHalfWidth / frame_->toUnits(1);
+  std::vector<Piece> pieces;
+  auto addPiece = [&](long long key, IntPaths paths, bool takes) {
+    if (paths.empty()) return;
+    const Aabb box = frame_->box(paths).inflated(reach);
+    pieces.push_back({key, std::move(paths), takes, box});
+  };
   FinalWater out;
-  IntPaths rest;
+  auto emit = [&](const GroupWater& g) {
+    out.regions.insert(out.regions.end(), g.regions.begin(), g.regions.end());
+    out.paths.insert(out.paths.end(), g.paths.begin(), g.paths.end());
+  };
   for (std::size_t c = 0; c < d.clusters.size(); ++c) {
     const std::vector<int>& cluster = d.clusters[c];
-    if (standsAlone(d, cluster)) {
-      // A half bridge's arc may bulge across its neck, and its ring cross itself: its regions
-      // are those of the ring's union (one Clipper pass).
-      for (IntRegion& r : regions({frame_->toPath(fineRing(d, cluster.front()))})) {
-        for (auto& p : r.paths()) out.paths.push_back(std::move(p));
-        out.regions.push_back(std::move(r));
-      }
-    } else {
-      for (auto& p : clusterWater(d, c, false)) rest.push_back(std::move(p));
+    if (!standsAlone(d, cluster)) {
+      addPiece(kClusterKind + static_cast<long long>(c), clusterWater(d, c, false), false);
+      continue;
     }
+    // A half bridge's arc may bulge across its neck, and its ring cross itself: its regions
+    // are those of the ring's union (one Clipper pass).
+    auto [it, fresh] = d.finalGroups.try_emplace({kAloneKind + static_cast<long long>(c)});
+    if (fresh)
+      for (IntRegion& r : regions({frame_->toPath(fineRing(d, cluster.front()))})) {
+        for (auto& p : r.paths()) it->second.paths.push_back(std::move(p));
+        it->second.regions.push_back(std::move(r));
+      }
+    emit(it->second);
   }
-  for (const IntRegion& pocket : d.filled)
-    for (auto& p : pocket.paths()) rest.push_back(std::move(p));
-  if (rest.empty()) return out;
-  // No water inside a body or a contact band (the closing, or a region meeting a body along a
-  // contact, must not leave any there).
-  IntPaths taken = d.drained;
-  const Aabb box = frame_->box(rest);
-  for (int k : bodyGrid_->query(box))
-    taken.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(k)].shape.vertices()));
-  for (std::size_t k = 0; k < contactBands_.size(); ++k)
-    if (contactBandBoxes_[k].overlaps(box))
-      taken.insert(taken.end(), contactBands_[k].begin(), contactBands_[k].end());
-  rest = subtract(closeGaps(unite(rest), 2 * kThroatSlitHalfWidth), taken);
-  for (IntRegion& r : regions(rest)) out.regions.push_back(std::move(r));
-  out.paths.insert(out.paths.end(), rest.begin(), rest.end());
+  for (std::size_t i = 0; i < d.filled.size(); ++i)
+    addPiece(kFilledKind + static_cast<long long>(i), d.filled[i].paths(), false);
+  for (std::size_t i = 0; i < d.drained.size(); ++i)
+    addPiece(kDrainedKind + static_cast<long long>(i), {d.drained[i]}, true);
+
+  // Groups: pieces joined through overlapping grown boxes (union-find), in the order of their
+  // first piece.
+  std::vector<Aabb> boxes;
+  for (const Piece& p : pieces) boxes.push_back(p.box);
+  std::vector<std::size_t> parent(pieces.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  if (!pieces.empty())
+    for (auto [i, j] : AabbGrid(boxes, suggestedCellSize(boxes, 0)).overlappingPairs()) {
+      const std::size_t a = root(static_cast<std::size_t>(i)), b = root(static_cast<std::size_t>(j));
+      parent[std::max(a, b)] = std::min(a, b);
+    }
+  std::vector<std::vector<std::size_t>> groups(pieces.size());
+  for (std::size_t i = 0; i < pieces.size(); ++i) groups[root(i)].push_back(i);
+  for (const std::vector<std::size_t>& group : groups) {
+    if (group.empty()) continue;
+    std::vector<long long> key;
+    for (std::size_t i : group) key.push_back(pieces[i].key);
+    auto [it, fresh] = d.finalGroups.try_emplace(std::move(key));
+    if (fresh) {
+      IntPaths water, taken;
+      Aabb box = pieces[group.front()].box;
+      for (std::size_t i : group) {
+        const Piece& p = pieces[i];
+        IntPaths& to = p.takes ? taken : water;
+        to.insert(to.end(), p.paths.begin(), p.paths.end());
+        box.include(p.box);
+      }
+      if (water.empty()) continue;  // drained water alone
+      for (int k : bodyGrid_->query(box))
+        taken.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(k)].shape.vertices()));
+      for (std::size_t k = 0; k < contactBands_.size(); ++k)
+        if (contactBandBoxes_[k].overlaps(box))
+          taken.insert(taken.end(), contactBands_[k].begin(), contactBands_[k].end());
+      it->second.paths = subtract(closeGaps(unite(water), 2 * kThroatSlitHalfWidth), taken);
+      it->second.regions = regions(it->second.paths);
+    }
+    emit(it->second);
+  }
   return out;
 }
 

@@ -20,6 +20,7 @@
 //     wetted piece, tension at both ends of every free piece; they balance (doc/theory.md §6).
 #pragma once
 
+#include <map>
 #include <memory>
 #include <unordered_map>
 
@@ -47,6 +48,11 @@ class WaterModel {
   Real typicalSize() const { return typicalSize_; }
 
  private:
+  /// Water regions of one group of pieces in finalWater (regions and the same water as paths).
+  struct GroupWater {
+    std::vector<IntRegion> regions;
+    IntPaths paths;
+  };
   struct Distribution {
     std::vector<Bridge> bridges;
     std::vector<std::vector<char>> fused;    ///< per bridge, per meniscus
@@ -63,6 +69,8 @@ class WaterModel {
     mutable std::vector<Ring> fineRings, coarseRings;
     /// Per cluster, its water before clipping to the domain (clusterWater), built on first use.
     mutable std::vector<std::optional<IntPaths>> clusterUnions;
+    /// finalWater's groups, by the pieces they hold: stage 6 rounds change few of them.
+    mutable std::map<std::vector<long long>, GroupWater> finalGroups;
   };
   const Ring& fineRing(const Distribution& d, int bridge) const;
   const Ring& coarseRing(const Distribution& d, int bridge) const;
