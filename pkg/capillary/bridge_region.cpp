@@ -182,12 +182,15 @@ PairNeck computeNeck(const ConvexPolygon& first, const BoundaryWalk& firstWalk,
   }
   neck.points.clear();
   // The closest vertex-edge pair. Parallel faces are closest all along their common stretch:
-  // of the pairs within round-off of the least distance, the first in index order (first's
-  // vertices, then second's) is the neck, so that round-off never moves it along the gap.
+  // of the pairs within 1e-9 of the bodies' size (and round-off) of the least distance, the
+  // first in index order (first's vertices, then second's) is the neck, so that neither
+  // round-off nor the last digits of the input move it along the gap.
   Real best = std::numeric_limits<Real>::infinity();
   best = closestVertexEdgeDistance(first, second, pad, best);
   best = closestVertexEdgeDistance(second, first, pad, best);
-  const Real reach = std::sqrt(best) + pad;
+  const Real size = std::max((first.aabb().hi - first.aabb().lo).norm(),
+                             (second.aabb().hi - second.aabb().lo).norm());
+  const Real reach = std::sqrt(best) + pad + 1e-9 * size;
   auto pick = firstVertexEdgeWithin(first, firstWalk, second, secondWalk, true, reach * reach);
   if (!pick) pick = firstVertexEdgeWithin(second, secondWalk, first, firstWalk, false, reach * reach);
   neck.points.push_back(pick->first);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "capillary/root_finder.hpp"
 #include "capillary/water_model.hpp"
@@ -59,6 +60,23 @@ void validateBodies(const std::vector<CapillaryBody>& bodies, Real maxOverlap) {
   }
 }
 
+// The middle of the bodies' box rounded to a multiple of the power of two at or above its size:
+// a vertex minus it is exact (both are multiples of the vertex's last digit, and the difference
+// is smaller than the vertex), so the local frame adds no round-off.
+Vec2 localOrigin(const std::vector<CapillaryBody>& bodies) {
+  Aabb box = bodies.front().shape.aabb();
+  for (const auto& b : bodies) box.include(b.shape.aabb());
+  const Real size = std::max((box.hi - box.lo).maxCoeff(), std::numeric_limits<Real>::min());
+  const Real grid = std::exp2(std::ceil(std::log2(size)));
+  const Vec2 middle = 0.5 * (box.lo + box.hi);
+  return {grid * std::round(middle.x() / grid), grid * std::round(middle.y() / grid)};
+}
+
+Ring moved(Ring ring, const Vec2& by) {
+  for (Vec2& p : ring) p += by;
+  return ring;
+}
+
 }  // namespace
 
 CapillarySolver::CapillarySolver(std::vector<CapillaryBody> bodies, CapillaryOptions options)
@@ -66,7 +84,23 @@ CapillarySolver::CapillarySolver(std::vector<CapillaryBody> bodies, CapillaryOpt
   validateOptions(options_);
   if (options_.domain) options_.domain = ConvexPolygon(*options_.domain, "domain").vertices();
   validateBodies(bodies_, options_.maxOverlap);
-  model_ = std::make_shared<const WaterModel>(bodies_, options_);
+  origin_ = localOrigin(bodies_);
+  CapillaryOptions local = options_;
+  if (local.domain) local.domain = moved(*local.domain, -origin_);
+  for (const auto& b : bodies_)
+    local_.push_back({ConvexPolygon(moved(b.shape.vertices(), -origin_), "body"), b.contactAngle,
+                      b.wall});
+  model_ = std::make_shared<const WaterModel>(local_, local);
+}
+
+CapillaryResult CapillarySolver::placed(CapillaryResult r) const {
+  for (auto& m : r.menisci) m.centre += origin_, m.point1 += origin_, m.point2 += origin_;
+  for (auto& l : r.loads) l.point += origin_;
+  for (auto& w : r.water) {
+    w.outer = moved(std::move(w.outer), origin_);
+    for (auto& hole : w.holes) hole = moved(std::move(hole), origin_);
+  }
+  return r;
 }
 
 std::optional<Real> CapillarySolver::poreArea() const { return model_->poreArea(); }
@@ -74,13 +108,13 @@ std::optional<Real> CapillarySolver::poreArea() const { return model_->poreArea(
 CapillaryResult CapillarySolver::solveRadius(Real radius) const {
   if (!finitePositive(radius))
     throw inputError("radius: must be a finite positive number (got ", radius, ")");
-  return model_->evaluate(radius);
+  return placed(model_->evaluate(radius));
 }
 
 CapillaryResult CapillarySolver::solveSuction(Real suction) const {
   if (!finitePositive(suction))
     throw inputError("suction: must be a finite positive number (got ", suction, ")");
-  return model_->evaluate(options_.surfaceTension / suction);
+  return placed(model_->evaluate(options_.surfaceTension / suction));
 }
 
 Real CapillarySolver::waterAreaAt(Real radius) const {
@@ -142,7 +176,7 @@ CapillaryResult CapillarySolver::solveWaterArea(Real target, std::optional<Real>
   // Where the area jumps across the target, a bridge would need more water than there is (one
   // forming across a gap, or stretched past rupture): take the side without it.
   const bool jump = std::abs(root.fx) > 1e-6 * target && root.fx > 0 && root.fxOther < 0;
-  CapillaryResult out = model_->evaluate(std::exp(jump ? root.xOther : root.x));
+  CapillaryResult out = placed(model_->evaluate(std::exp(jump ? root.xOther : root.x)));
   out.iterations = evaluations;
   out.areaMatched = std::abs(out.waterArea - target) <= 1e-6 * target;
   return out;

@@ -29,7 +29,9 @@ struct CapillaryOptions {
   Real contactTolerance = 0;
 };
 
-/// Capillary water distribution and forces for a fixed set of bodies.
+/// Capillary water distribution and forces for a fixed set of bodies. The solve runs in a frame
+/// moved to the bodies (their box's middle, on a power-of-two grid of the box's size), and its
+/// results are moved back: where the scene is changes nothing but the round-off of its input.
 class CapillarySolver {
  public:
   /// Validates options and bodies (contact angles, overlaps); throws InputError naming the field.
@@ -52,8 +54,13 @@ class CapillarySolver {
   std::optional<Real> poreArea() const;
 
  private:
+  /// The result of the local frame, moved back to the user's.
+  CapillaryResult placed(CapillaryResult local) const;
+
   std::vector<CapillaryBody> bodies_;
   CapillaryOptions options_;
+  Vec2 origin_{0, 0};                 ///< the local frame's origin in the user's [m]
+  std::vector<CapillaryBody> local_;  ///< the bodies in the local frame
   std::shared_ptr<const WaterModel> model_;
 };
 
