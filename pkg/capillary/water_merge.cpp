@@ -112,19 +112,26 @@ WaterModel::FinalWater WaterModel::finalWater(const Distribution& d) const {
     auto [it, fresh] = d.finalGroups.try_emplace(std::move(key));
     if (fresh) {
       IntPaths water, taken;
-      Aabb box = pieces[group.front()].box;
+      // The bodies and contact bands near a piece of water (the group's box can span many).
+      std::vector<int> bodies, bands;
       for (std::size_t i : group) {
         const Piece& p = pieces[i];
         IntPaths& to = p.takes ? taken : water;
         to.insert(to.end(), p.paths.begin(), p.paths.end());
-        box.include(p.box);
+        if (p.takes) continue;
+        for (int k : bodyGrid_->query(p.box)) bodies.push_back(k);
+        for (int k : bandGrid_->query(p.box)) bands.push_back(k);
       }
       if (water.empty()) continue;  // drained water alone
-      for (int k : bodyGrid_->query(box))
-        taken.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(k)].shape.vertices()));
-      for (std::size_t k = 0; k < contactBands_.size(); ++k)
-        if (contactBandBoxes_[k].overlaps(box))
-          taken.insert(taken.end(), contactBands_[k].begin(), contactBands_[k].end());
+      for (auto* ids : {&bodies, &bands}) {
+        std::sort(ids->begin(), ids->end());
+        ids->erase(std::unique(ids->begin(), ids->end()), ids->end());
+      }
+      for (int k : bodies) taken.push_back(bodyPaths_[static_cast<std::size_t>(k)]);
+      for (int k : bands) {
+        const IntPaths& band = contactBands_[static_cast<std::size_t>(k)];
+        taken.insert(taken.end(), band.begin(), band.end());
+      }
       it->second.paths = subtract(closeGaps(unite(water), 2 * kThroatSlitHalfWidth), taken);
       it->second.regions = regions(it->second.paths);
     }
@@ -205,7 +212,7 @@ std::optional<WaterModel::WaterChange> WaterModel::checkedChange(const Ring& rin
   for (const Vec2& p : ring) box.include(p);
   IntPaths solids;
   for (int k : bodyGrid_->query(box))
-    solids.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(k)].shape.vertices()));
+    solids.push_back(bodyPaths_[static_cast<std::size_t>(k)]);
   if (!solids.empty() && frame_->area(intersect(whole, solids)) > 1e-9 * area) return std::nullopt;
   WaterChange change;
   change.adds = signed_ < 0;

@@ -55,9 +55,8 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
   if (domainShape_) domain_ = {frame_->toPath(domainShape_->vertices())};
   const IntPaths margin = {frame_->toPath({extent_.lo, Vec2(extent_.hi.x(), extent_.lo.y()),
                                            extent_.hi, Vec2(extent_.lo.x(), extent_.hi.y())})};
-  IntPaths solids;
-  for (const auto& b : bodies_) solids.push_back(frame_->toPath(b.shape.vertices()));
-  void_ = subtract(margin, solids);
+  for (const auto& b : bodies_) bodyPaths_.push_back(frame_->toPath(b.shape.vertices()));
+  void_ = subtract(margin, bodyPaths_);
 
   // Throats: neighbours (within half a typical body size) that do not overlap; touching ones
   // too, since a gap of round-off width would otherwise join two pores.
@@ -86,6 +85,8 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
     }
   }
   // The band between faces closer than the contact tolerance is neither water nor air.
+  bandGrid_ = std::make_unique<AabbGrid>(contactBandBoxes_,
+                                         suggestedCellSize(contactBandBoxes_, 1e-6 * lengthScale_));
   if (!contactBands_.empty()) {
     IntPaths bands;
     for (const IntPaths& band : contactBands_) bands.insert(bands.end(), band.begin(), band.end());
@@ -336,7 +337,7 @@ IntPaths WaterModel::clusterWater(const Distribution& d, std::size_t cluster,
       const Bridge& b = d.bridges[static_cast<std::size_t>(k)];
       rings.push_back(frame_->toPath(fineRing(d, k)));
       for (int body : b.intruders)
-        solids.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(body)].shape.vertices()));
+        solids.push_back(bodyPaths_[static_cast<std::size_t>(body)]);
     }
     water = solids.empty() ? unite(rings) : subtract(unite(rings), solids);
   }
@@ -424,7 +425,7 @@ IntPaths WaterModel::pocketAir(const Distribution& d, const Pocket& pocket,
   if (!pocket.openThroats.empty()) {
     IntPaths solids;
     for (int b : bodyGrid_->query(box))
-      solids.push_back(frame_->toPath(bodies_[static_cast<std::size_t>(b)].shape.vertices()));
+      solids.push_back(bodyPaths_[static_cast<std::size_t>(b)]);
     left = subtract(left, solids);
   }
   return left;

@@ -181,6 +181,8 @@ class WaterModel {
   /// Per contact, its zone and a band of a slit's width along both faces: never water.
   std::vector<IntPaths> contactBands_;
   std::vector<Aabb> contactBandBoxes_;  ///< of each contact band [m]
+  std::unique_ptr<AabbGrid> bandGrid_;  ///< over contactBandBoxes_
+  IntPaths bodyPaths_;                  ///< each body on the frame's grid
   std::unique_ptr<ConvexPolygon> domainShape_;
   std::unique_ptr<PoreCells> cells_;
   std::optional<Real> poreArea_;
