@@ -30,6 +30,27 @@ Vec2 ringCentroid(const std::vector<Vec2>& ring) {
   return ring[0] + c / (3 * twiceArea);
 }
 
+std::vector<Vec2> convexHull(std::vector<Vec2> points) {
+  std::sort(points.begin(), points.end(), [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() < 3) return points;
+  std::vector<Vec2> hull(2 * points.size());
+  std::size_t k = 0;
+  // Lower chain left to right, then upper chain right to left; a left turn keeps a vertex.
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 1] - hull[k - 2], points[i] - hull[k - 2]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && cross(hull[k - 1] - hull[k - 2], points[i] - hull[k - 2]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(k - 1);  // the last point is the first
+  return hull;
+}
+
 bool insideRing(const std::vector<Vec2>& ring, const Vec2& p) {
   bool in = false;
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
@@ -109,6 +130,22 @@ bool segmentsProperlyCross(const Vec2& a, const Vec2& b, const Vec2& c, const Ve
          d4 != 0;
 }
 
+// Most vertices for which a refused polygon is searched for crossing edges (all pairs), to say
+// that it is not simple rather than only not convex [-].
+constexpr std::size_t kMostVerticesSearched = 1000;
+
+// Throws "not simple" if two edges of the (raw) polygon cross; searched only for refused
+// polygons of at most kMostVerticesSearched vertices.
+void refuseIfCrossing(const std::vector<Vec2>& v, const std::string& label) {
+  if (v.size() > kMostVerticesSearched) return;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (std::size_t j = i + 2; j < v.size(); ++j) {
+      if (i == 0 && j + 1 == v.size()) continue;
+      if (segmentsProperlyCross(v[i], v[i + 1], v[j], v[(j + 1) % v.size()]))
+        throw inputError(label, ": polygon is not simple (edge ", i, " crosses edge ", j, ")");
+    }
+}
+
 }  // namespace
 
 ConvexPolygon::ConvexPolygon(std::vector<Vec2> v, const std::string& label) {
@@ -121,24 +158,30 @@ ConvexPolygon::ConvexPolygon(std::vector<Vec2> v, const std::string& label) {
   const Real scale = lengthScale(v);
   if (!(scale > 0)) throw inputError(label, ": all vertices coincide");
   const Real tol = 1e-12 * scale;
-  for (std::size_t i = 0; i < v.size(); ++i)
-    for (std::size_t j = i + 2; j < v.size(); ++j) {
-      if (i == 0 && j + 1 == v.size()) continue;
-      if (segmentsProperlyCross(v[i], v[i + 1], v[j], v[(j + 1) % v.size()]))
-        throw inputError(label, ": polygon is not simple (edge ", i, " crosses edge ", j, ")");
-    }
+  const std::vector<Vec2> given = v;
   if (signedArea(v) < 0) std::reverse(v.begin(), v.end());
   v = simplified(std::move(v), tol);
   if (v.size() < 3) throw inputError(label, ": polygon has fewer than 3 distinct vertices");
   const Real a = signedArea(v);
-  if (!(a > 1e-12 * scale * scale))
+  if (!(a > 1e-12 * scale * scale)) {
+    refuseIfCrossing(given, label);
     throw inputError(label, ": polygon has zero area (", a, " m^2)");
+  }
+  // Every turn to the left, and once round in all: convex and simple (a star polygon turns left
+  // at every vertex too, but winds twice or more). Linear in the vertices.
+  Real turning = 0;
   for (std::size_t i = 0, n = v.size(); i < n; ++i) {
     const Vec2 e1 = v[(i + 1) % n] - v[i], e2 = v[(i + 2) % n] - v[(i + 1) % n];
-    if (cross(e1, e2) <= 0)
+    if (cross(e1, e2) <= 0) {
+      refuseIfCrossing(given, label);
       throw inputError(label, ": polygon is not convex at vertex ", (i + 1) % n, " (",
                        v[(i + 1) % n].x(), ", ", v[(i + 1) % n].y(), ")");
+    }
+    turning += std::atan2(cross(e1, e2), e1.dot(e2));
   }
+  if (turning > 3 * kPi)
+    throw inputError(label, ": polygon is not simple (its boundary winds ",
+                     std::lround(turning / (2 * kPi)), " times round)");
   vertices_ = std::move(v);
   const std::size_t n = vertices_.size();
   area_ = signedArea(vertices_);

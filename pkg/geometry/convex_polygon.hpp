@@ -75,6 +75,10 @@ Real signedArea(const std::vector<Vec2>& ring);
 /// Area centroid of a closed polyline of non-zero area (either orientation) [m].
 Vec2 ringCentroid(const std::vector<Vec2>& ring);
 
+/// The convex hull of points: its vertices anticlockwise, none collinear with its neighbours
+/// (Andrew's monotone chain).
+std::vector<Vec2> convexHull(std::vector<Vec2> points);
+
 /// True if p lies inside the closed polyline (crossing-number rule).
 bool insideRing(const std::vector<Vec2>& ring, const Vec2& p);
 

@@ -82,6 +82,17 @@ TEST(InputValidation, SelfIntersectingPolygonIsRejected) {
       {"simple", "cross", "intersect"});
 }
 
+TEST(InputValidation, StarPolygonTurningLeftEverywhereIsNotSimple) {
+  // A pentagram turns left at every vertex but winds twice: the linear winding test refuses it
+  // (and a polygon of 100 000 vertices is checked in linear time, not by all edge pairs).
+  std::vector<Vec2> star;
+  for (int k = 0; k < 5; ++k) star.push_back(kR * unitAt(kPi / 2 + 4 * kPi * k / 5));
+  expectInputError([&] { ConvexPolygon(star, "grain 7"); }, {"simple"});
+  std::vector<Vec2> fine;
+  for (int k = 0; k < 100000; ++k) fine.push_back(kR * unitAt(2 * kPi * k / 100000));
+  EXPECT_NEAR(ConvexPolygon(fine, "fine").area(), kPi * kR * kR, 1e-8 * kR * kR);
+}
+
 TEST(InputValidation, ZeroAreaPolygonIsRejected) {
   // collinear vertices; after dropping collinear points fewer than three distinct ones remain
   expectInputError(
