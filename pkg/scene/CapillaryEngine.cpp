@@ -12,6 +12,36 @@
 
 namespace capnmm {
 
+namespace {
+
+// Deepest a vertex of a body's current boundary may lie inside the boundary's convex hull, per
+// the body's size (the hull's bounding-box diagonal) [-]. A deformed NMM grain is convex only to
+// within its strains; the water is solved on the hull, whose faces lie within this of the
+// grain's, and the loads go to the nearest points of the true boundary.
+constexpr Real kMaxDent = 1e-2;
+
+// The shape the capillary solver sees of a body: its current boundary, or that boundary's convex
+// hull where the deformation has made it a little concave.
+ConvexPolygon capillaryShape(const Body& b) {
+  const std::string label = "O.bodies[" + std::to_string(b.id) + "]";
+  const std::vector<Vec2>& boundary = b.current();
+  const std::vector<Vec2> hull = convexHull(boundary);
+  if (hull.size() == boundary.size()) return ConvexPolygon(boundary, label);
+  const ConvexPolygon shape(hull, label);
+  const Real size = (shape.aabb().hi - shape.aabb().lo).norm();
+  for (std::size_t i = 0; i < boundary.size(); ++i) {
+    const Real depth = -shape.signedDistance(boundary[i]);
+    if (depth > kMaxDent * size)
+      throw inputError(label, ": the boundary is not convex: vertex ", i, " lies ", depth,
+                       " m inside its convex hull (", depth / size,
+                       " of the body's size; the capillary solver takes the hull up to ",
+                       kMaxDent, ")");
+  }
+  return shape;
+}
+
+}  // namespace
+
 void CapillaryEngine::validate() const {
   const Real controls[] = {radius, suction, waterArea};
   int given = 0;
@@ -44,8 +74,7 @@ void CapillaryEngine::update(const Scene& scene) {
   std::vector<CapillaryBody> bodies;
   bodies.reserve(scene.bodies().size());
   for (const auto& b : scene.bodies())
-    bodies.push_back({ConvexPolygon(b->current(), "O.bodies[" + std::to_string(b->id) + "]"),
-                      b->contactAngle, b->wall});
+    bodies.push_back({capillaryShape(*b), b->contactAngle, b->wall});
   CapillaryOptions o = options;
   if (o.contactTolerance == 0 && relativeContactTolerance > 0) {
     std::vector<Real> sizes;

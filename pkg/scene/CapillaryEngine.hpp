@@ -18,7 +18,9 @@ namespace capnmm {
 /// length along the outward normal at the piece's midpoint: on a straight edge this is the
 /// consistent nodal force of the uniform load) and the surface tension Ts at every contact line
 /// (along the meniscus) into BoundaryLoads; every step it adds the last loads to the bodies. Put it
-/// after the InteractionLoop, before the integrator.
+/// after the InteractionLoop, before the integrator. A deformed grain whose boundary has become a
+/// little concave is solved on its convex hull, if no vertex lies deeper inside the hull than
+/// 1e-2 of the grain's size (else the update stops with an InputError naming the body).
 ///
 /// A Scene checkpoint holds the engine's dynamic state: the control targets (conserveWater turns
 /// a radius or suction control into a water-area one), the step and count of the last solve, the

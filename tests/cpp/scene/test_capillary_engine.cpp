@@ -5,6 +5,9 @@
 // bridge draws the grains together.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
+#include "core/errors.hpp"
 #include "scene/CapillaryEngine.hpp"
 #include "scene_fixtures.hpp"
 
@@ -92,6 +95,72 @@ TEST(CapillaryEngine, HeldWaterAreaStaysOnTargetWhileTheGrainsMove) {
       cap->result()->radius);
   EXPECT_GT(drawn, 0.01 * kR);  // the bridge really moved them
   EXPECT_LT(worst, 1e-6);
+}
+
+// Two fixed 36-gon grains a gap apart, the left one meshed finely and deformed by a field that
+// pushes its right end (x beyond 0.85 R of its centre) inward by `dent` R: the boundary kinks
+// where the field steps, and is no longer convex.
+void dentedPair(Scene& scene, Real dent) {
+  const Real gap = 0.1 * kR;
+  auto left = testing::grain(gon36({-kR - 0.5 * gap, 0}), 2e11, 0.3, 3000, 0.1 * kR, 0);
+  auto right = testing::grain(gon36({kR + 0.5 * gap, 0}), 2e11, 0.3, 3000, 0.5 * kR, 0);
+  for (auto& g : {left, right}) g->setFixed(true), scene.addBody(g);
+  const Vec2 c = left->reference().centroid();
+  left->grain().state.u = left->grain().cover.patchValuesOf([&](const Vec2& X) -> Vec2 {
+    return X.x() - c.x() > 0.85 * kR ? Vec2(-dent * kR, 0) : Vec2(0, 0);
+  });
+  left->updateBoundary();
+  testing::standardEngines(scene, 0.01 * kR);
+  scene.engines.erase(scene.engines.end() - 1);  // no integrator: the grains keep their shapes
+}
+
+// Deepest vertex of a boundary inside its convex hull, per the hull's size.
+Real dentDepth(const std::vector<Vec2>& boundary) {
+  const ConvexPolygon hull(convexHull(boundary), "hull");
+  Real deepest = 0;
+  for (const Vec2& v : boundary) deepest = std::max(deepest, -hull.signedDistance(v));
+  return deepest / (hull.aabb().hi - hull.aabb().lo).norm();
+}
+
+TEST(CapillaryEngine, SlightlyConcaveDeformedGrainIsSolvedOnItsConvexHull) {
+  // A soft grain under load used to stop the coupled run: "polygon is not convex at vertex ..."
+  Scene scene;
+  dentedPair(scene, 0.05);
+  const std::vector<Vec2>& boundary = scene.body(0).current();
+  EXPECT_THROW(ConvexPolygon(boundary, "dented"), InputError);  // really concave
+  const Real depth = dentDepth(boundary);
+  EXPECT_GT(depth, 0);
+  EXPECT_LT(depth, 1e-2);
+  auto cap = std::make_shared<CapillaryEngine>();
+  cap->suction = 0.07275 / (0.3 * kR);
+  scene.engines.insert(scene.engines.end() - 1, cap);
+  scene.run(1);
+  ASSERT_TRUE(cap->result());
+  const CapillaryResult& r = *cap->result();
+  EXPECT_EQ(r.nMenisci, 2);
+  EXPECT_LT(r.balance.relativeForce, 1e-10);
+  // The loads reach the dented grain's patches whole.
+  const auto [f, m] = resultant(scene.body(0), scene.body(0).reference().centroid());
+  EXPECT_LT((f - r.bodies[0].force).norm(), 1e-12 * r.bodies[0].force.norm());
+  std::printf("dent %.2e of the grain's size: forces %.6e, %.6e N/m, net %.1e of the largest\n",
+              depth, r.bodies[0].force.x(), r.bodies[1].force.x(), r.balance.relativeForce);
+}
+
+TEST(CapillaryEngine, DeeplyConcaveGrainIsRefusedByName) {
+  Scene scene;
+  dentedPair(scene, 0.4);
+  ASSERT_GT(dentDepth(scene.body(0).current()), 1e-2);
+  auto cap = std::make_shared<CapillaryEngine>();
+  cap->suction = 0.07275 / (0.3 * kR);
+  scene.engines.insert(scene.engines.end() - 1, cap);
+  try {
+    scene.run(1);
+    FAIL() << "a boundary dented deeply was accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("O.bodies[0]"), std::string::npos) << what;
+    EXPECT_NE(what.find("convex hull"), std::string::npos) << what;
+  }
 }
 
 }  // namespace
