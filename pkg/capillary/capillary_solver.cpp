@@ -94,6 +94,13 @@ CapillarySolver::CapillarySolver(std::vector<CapillaryBody> bodies, CapillaryOpt
 }
 
 CapillaryResult CapillarySolver::placed(CapillaryResult r) const {
+  // Without a domain all the water counts, wherever it is: a given pore area that holds less
+  // than that belongs to some domain the solver was not told of.
+  if (options_.poreArea && !options_.domain && r.saturation && *r.saturation > 1 + 1e-9)
+    throw inputError("pore_area: ", *options_.poreArea, " m^2 is less than the water (",
+                     r.waterArea, " m^2, Sr = ", *r.saturation,
+                     "), which is counted everywhere without a domain: give the domain that the "
+                     "pore area belongs to");
   for (auto& m : r.menisci) m.centre += origin_, m.point1 += origin_, m.point2 += origin_;
   for (auto& l : r.loads) l.point += origin_;
   for (auto& w : r.water) {

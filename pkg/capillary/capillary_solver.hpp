@@ -16,7 +16,9 @@ class WaterModel;
 /// Options shared by every solve.
 struct CapillaryOptions {
   Real surfaceTension = 0.07275;  ///< Ts [N/m]
-  std::optional<Real> poreArea;   ///< pore area for Sr [m^2]; default: enclosed void area
+  /// Pore area for Sr [m^2]; default: the void area in the domain, or else the void that the
+  /// bodies enclose. Without a domain, a result with more water than this is an InputError.
+  std::optional<Real> poreArea;
   std::optional<Ring> domain;     ///< if given, water and pore area are counted inside it
   Real maxOverlap = 0.05;         ///< allowed overlap area / smaller body area [-]
   Real arcAngleStep = 0.02;       ///< largest angle per chord when arcs become polygons [rad]

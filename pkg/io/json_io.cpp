@@ -237,10 +237,19 @@ CapillaryInput capillaryInputFromJson(const json& doc) {
   return in;
 }
 
+nlohmann::json::parser_callback_t nestingLimit(const std::string& source) {
+  return [source](int depth, json::parse_event_t, json&) {
+    if (depth > kMaxJsonNesting)
+      throw inputError(source, ": invalid JSON: arrays and objects nested deeper than ",
+                       kMaxJsonNesting, " levels");
+    return true;
+  };
+}
+
 CapillaryInput parseCapillaryInput(const std::string& text, const std::string& source) {
   json doc;
   try {
-    doc = json::parse(markNonFinite(text), nullptr, /*allow_exceptions=*/true,
+    doc = json::parse(markNonFinite(text), nestingLimit(source), /*allow_exceptions=*/true,
                       /*ignore_comments=*/true);
   } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
     std::string what = e.what();

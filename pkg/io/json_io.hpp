@@ -28,6 +28,12 @@ struct CapillaryInput {
   CapillaryOptions options;
 };
 
+/// Deepest nesting of arrays and objects a JSON file of capnmm may have [-].
+constexpr int kMaxJsonNesting = 64;
+/// A parser callback that refuses documents nested deeper than kMaxJsonNesting with an
+/// InputError naming `source` (deeper documents would overflow the stack of recursive walks).
+nlohmann::json::parser_callback_t nestingLimit(const std::string& source);
+
 /// Validates a parsed JSON document; throws InputError naming the path and value.
 CapillaryInput capillaryInputFromJson(const nlohmann::json& doc);
 /// Parses JSON text; `source` (e.g. the file name) prefixes syntax-error messages.

@@ -362,7 +362,7 @@ void loadCheckpoint(Scene& scene, const std::string& path) {
   if (!in) throw inputError("path: cannot read checkpoint '", path, "'");
   Json doc;
   try {
-    doc = Json::parse(in);
+    doc = Json::parse(in, nestingLimit("path: '" + path + "'"));
     restore(doc, scene, false);
   } catch (const Json::exception& e) {
     throw inputError("path: '", path, "' is not a valid checkpoint (", e.what(), ")");

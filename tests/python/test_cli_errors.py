@@ -53,6 +53,25 @@ def test_bad_json(cli, tmp_path):
                        str(path), "invalid JSON")
 
 
+def test_deeply_nested_json_is_refused_not_a_crash(cli, tmp_path):
+    # 100 000 nested brackets ended in SIGSEGV (a recursive dump in the error message)
+    path = write_input(tmp_path, '{"surface_tension": 0.07275, "bodies": ' + "[" * 100000
+                       + "]" * 100000 + "}")
+    assert_usage_error(run(cli, "capillary", path, "--radius", 1e-4, "-o", tmp_path / "o.json"),
+                       str(path), "nested deeper than 64 levels")
+    assert not (tmp_path / "o.json").exists()
+
+
+def test_pore_area_that_holds_less_than_the_water_without_a_domain(cli, tmp_path):
+    # Without a domain the water is counted everywhere: Sr = 36 790 used to reach the output
+    doc = squares()
+    doc["pore_area"] = 1e-14
+    path = write_input(tmp_path, doc)
+    assert_usage_error(run(cli, "capillary", path, "--radius", 1e-4, "-o", tmp_path / "o.json"),
+                       "pore_area", "without a domain")
+    assert not (tmp_path / "o.json").exists()
+
+
 def test_non_convex_body(cli, tmp_path):
     doc = squares()
     doc["bodies"][1]["vertices"] = [(0, 0), (2e-3, 1e-3), (0, 2e-3), (1e-3, 1e-3)]

@@ -66,6 +66,17 @@ TEST(JsonInput, OptionalFieldsMayBeNullOrAbsent) {
   EXPECT_FALSE(in.options.domain.has_value());
 }
 
+TEST(JsonInput, DeepNestingIsRefusedNotACrash) {
+  // 100 000 nested brackets used to overflow the stack (the error message dumped the value).
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  EXPECT_CONTAINS(errorOf(input(deep)), "nested deeper than 64 levels");
+  EXPECT_CONTAINS(errorOf(input(deep)), "in.json");
+  // Nesting up to the limit is read (and refused for its content, not its depth).
+  const std::string ok = std::string(60, '[') + std::string(60, ']');
+  EXPECT_CONTAINS(errorOf(input(ok)), "bodies");
+  EXPECT_EQ(errorOf(input(ok)).find("nested"), std::string::npos);
+}
+
 TEST(JsonInput, ContactAngleOutOfRangeNamesFieldAndValue) {
   const std::string body = "{\"vertices\": " + std::string(kSquare) + "}";
   const std::string bad =
