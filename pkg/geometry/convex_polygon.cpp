@@ -93,6 +93,10 @@ Real feretMin(const std::vector<Vec2>& ring) {
 
 namespace {
 
+// Largest coordinate a polygon may have [m]: far above any soil, far below where a length
+// squared overflows.
+constexpr Real kLargestCoordinate = 1e100;
+
 // Diagonal of the bounding box: the length scale for relative tolerances.
 Real lengthScale(const std::vector<Vec2>& v) {
   Vec2 lo = v[0], hi = v[0];
@@ -151,10 +155,15 @@ void refuseIfCrossing(const std::vector<Vec2>& v, const std::string& label) {
 ConvexPolygon::ConvexPolygon(std::vector<Vec2> v, const std::string& label) {
   if (v.size() < 3)
     throw inputError(label, ": a polygon needs at least 3 vertices (got ", v.size(), ")");
-  for (std::size_t i = 0; i < v.size(); ++i)
+  for (std::size_t i = 0; i < v.size(); ++i) {
     if (!std::isfinite(v[i].x()) || !std::isfinite(v[i].y()))
       throw inputError(label, ": vertex ", i, " has a non-finite coordinate (", v[i].x(), ", ",
                        v[i].y(), ")");
+    // Squares of lengths (areas, distances) must not overflow.
+    if (std::abs(v[i].x()) > kLargestCoordinate || std::abs(v[i].y()) > kLargestCoordinate)
+      throw inputError(label, ": vertex ", i, " lies too far out (", v[i].x(), ", ", v[i].y(),
+                       ") m; coordinates must be within +-", kLargestCoordinate, " m");
+  }
   const Real scale = lengthScale(v);
   if (!(scale > 0)) throw inputError(label, ": all vertices coincide");
   const Real tol = 1e-12 * scale;

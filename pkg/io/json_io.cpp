@@ -129,14 +129,15 @@ CapillaryBody readBody(const json& v, std::size_t i) {
   requireObject(v, path);
   checkKeys(v, path, {"vertices", "contact_angle_deg", "wall"});
   std::vector<Vec2> vertices = readPoints(required(v, path, "vertices"), member(path, "vertices"));
+  // No null here: a body of unknown wettability is not one of perfect wetting.
   Real angleDeg = 0;
-  if (given(v, "contact_angle_deg")) {
+  if (v.contains("contact_angle_deg")) {
     const std::string p = member(path, "contact_angle_deg");
     angleDeg = readNumber(v.at("contact_angle_deg"), p);
     if (!(angleDeg >= 0 && angleDeg <= 180))
       throw inputError(p, ": must be in [0, 180] (got ", describe(v.at("contact_angle_deg")), ")");
   }
-  const bool wall = given(v, "wall") ? readBool(v.at("wall"), member(path, "wall")) : false;
+  const bool wall = v.contains("wall") ? readBool(v.at("wall"), member(path, "wall")) : false;
   return CapillaryBody{ConvexPolygon(std::move(vertices), path), angleDeg * kPi / 180, wall};
 }
 

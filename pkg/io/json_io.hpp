@@ -6,8 +6,8 @@
 //    "pore_area": 1e-6,                     // [m^2], optional (or null), finite > 0
 //    "domain": [[x, y], ...],               // optional (or null), >= 3 points [m]
 //    "bodies": [{"vertices": [[x, y], ...], // required, non-empty; convex polygon [m]
-//                "contact_angle_deg": 0.0,  // optional, default 0, in [0, 180] degrees
-//                "wall": false}]}           // optional, default false
+//                "contact_angle_deg": 0.0,  // optional (not null), default 0, in [0, 180] degrees
+//                "wall": false}]}           // optional (not null), default false
 // Unknown keys are errors. Every error is an InputError naming the JSON path and the value, e.g.
 // "bodies[3].contact_angle_deg: must be in [0, 180] (got 200)". The non-standard tokens NaN,
 // Infinity and -Infinity (as Python's json module writes them) are read so that they are

@@ -93,6 +93,13 @@ TEST(InputValidation, StarPolygonTurningLeftEverywhereIsNotSimple) {
   EXPECT_NEAR(ConvexPolygon(fine, "fine").area(), kPi * kR * kR, 1e-8 * kR * kR);
 }
 
+TEST(InputValidation, CoordinatesWhoseSquaresOverflowAreRefusedAsTooFarOut) {
+  // 1e200 m used to end in "fewer than 3 distinct vertices" (the length scale overflowed)
+  expectInputError(
+      [] { ConvexPolygon({Vec2(0, 0), Vec2(1e200, 0), Vec2(1e200, 1e200)}, "grain 2"); },
+      {"too far out"});
+}
+
 TEST(InputValidation, ZeroAreaPolygonIsRejected) {
   // collinear vertices; after dropping collinear points fewer than three distinct ones remain
   expectInputError(

@@ -77,6 +77,15 @@ TEST(JsonInput, DeepNestingIsRefusedNotACrash) {
   EXPECT_EQ(errorOf(input(ok)).find("nested"), std::string::npos);
 }
 
+TEST(JsonInput, NullContactAngleOrWallIsAnErrorNotTheDefault) {
+  // "contact_angle_deg": null used to be read as 0 (perfect wetting)
+  EXPECT_CONTAINS(
+      errorOf(input("[{\"vertices\": " + std::string(kSquare) + ", \"contact_angle_deg\": null}]")),
+      "bodies[0].contact_angle_deg: must be a number (got null)");
+  EXPECT_CONTAINS(errorOf(input("[{\"vertices\": " + std::string(kSquare) + ", \"wall\": null}]")),
+                  "bodies[0].wall");
+}
+
 TEST(JsonInput, ContactAngleOutOfRangeNamesFieldAndValue) {
   const std::string body = "{\"vertices\": " + std::string(kSquare) + "}";
   const std::string bad =
