@@ -2,9 +2,12 @@
 #include "scene/checkpoint.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
+#include <tuple>
 #include <utility>
 
 #include "core/errors.hpp"
@@ -121,24 +124,68 @@ Json engineJson(const Engine& e, std::size_t index) {
   return j;
 }
 
+// Largest magnitude of any number in a checkpoint (SI units) [-]: far above any state of a
+// scene, far below where squares of it overflow.
+constexpr Real kLargestNumber = 1e100;
+// Largest step count or index: exact in a double, and far from overflowing a long when a period
+// is added [-].
+constexpr long kLargestCount = 1L << 53;
+
+// A finite number of magnitude below kLargestNumber, else an InputError naming the field (a NaN
+// is written as null).
+Real numberFrom(const Json& x, const std::string& field) {
+  if (!x.is_number() || !(std::abs(x.get<Real>()) <= kLargestNumber))
+    throw inputError(field, ": must be a finite number of magnitude below ", kLargestNumber,
+                     " (got ", x.dump(), ")");
+  return x.get<Real>();
+}
+
+// A whole number in [least, kLargestCount], read without a float-to-integer conversion.
+long countFrom(const Json& x, const std::string& field, long least = 0) {
+  bool whole = x.is_number_integer();
+  std::int64_t n = 0;
+  if (whole && x.is_number_unsigned()) {
+    const std::uint64_t u = x.get<std::uint64_t>();
+    whole = u <= static_cast<std::uint64_t>(kLargestCount);
+    n = whole ? static_cast<std::int64_t>(u) : 0;
+  } else if (whole) {
+    n = x.get<std::int64_t>();
+  }
+  if (!whole || n < least || n > kLargestCount)
+    throw inputError(field, ": must be a whole number in [", least, ", 2^53] (got ", x.dump(),
+                     ")");
+  return static_cast<long>(n);
+}
+
+// All the digits of x.
+std::string exactly(Real x) {
+  std::ostringstream out;
+  out.precision(17);
+  out << x;
+  return out.str();
+}
+
+// A body id of the scene.
+int bodyFrom(const Json& x, const std::string& field, const Scene& scene) {
+  const long id = countFrom(x, field);
+  if (static_cast<std::size_t>(id) >= scene.bodies().size())
+    throw inputError(field, ": ", id, " is not a body id (the scene has ", scene.bodies().size(),
+                     " bodies)");
+  return static_cast<int>(id);
+}
+
 Eigen::VectorXd vectorFrom(const Json& a, std::size_t size, const std::string& field) {
   if (!a.is_array() || a.size() != size)
     throw inputError(field, ": must be an array of ", size, " numbers");
   Eigen::VectorXd v(static_cast<Eigen::Index>(size));
-  for (std::size_t i = 0; i < size; ++i) v[static_cast<Eigen::Index>(i)] = a[i].get<Real>();
+  for (std::size_t i = 0; i < size; ++i)
+    v[static_cast<Eigen::Index>(i)] = numberFrom(a[i], field + "[" + std::to_string(i) + "]");
   return v;
 }
 
 Vec2 vec2From(const Json& a, const std::string& field) {
   const Eigen::VectorXd v = vectorFrom(a, 2, field);
   return Vec2(v[0], v[1]);
-}
-
-// A finite number, else an InputError naming the field (a NaN is written as null).
-Real numberFrom(const Json& x, const std::string& field) {
-  if (!x.is_number() || !std::isfinite(x.get<Real>()))
-    throw inputError(field, ": must be a finite number (got ", x.dump(), ")");
-  return x.get<Real>();
 }
 
 // Reads a capillary engine's state (capillaryJson) into c; with apply = false only checks.
@@ -151,19 +198,16 @@ void restoreCapillary(const Json& j, CapillaryEngine& c, const Scene& scene, con
       (radius > 0) + (suction > 0) + (waterArea > 0) != 1)
     throw inputError(f, ": exactly one of radius, suction, waterArea must be > 0, none < 0 (got ",
                      radius, ", ", suction, ", ", waterArea, ")");
-  const long lastUpdate = j.at("lastUpdate").get<long>(), updates = j.at("updates").get<long>();
-  if (updates < 0) throw inputError(f, ".updates: must be >= 0 (got ", updates, ")");
+  const long lastUpdate = countFrom(j.at("lastUpdate"), f + ".lastUpdate");
+  const long updates = countFrom(j.at("updates"), f + ".updates");
   std::vector<BoundaryLoad> loads;
   const Json& ls = j.at("loads");
   if (!ls.is_array()) throw inputError(f, ".loads: must be an array");
   for (std::size_t k = 0; k < ls.size(); ++k) {
     const std::string g = f + ".loads[" + std::to_string(k) + "]";
     BoundaryLoad l;
-    l.body = ls[k].at("body").get<int>();
-    if (l.body < 0 || static_cast<std::size_t>(l.body) >= scene.bodies().size())
-      throw inputError(g, ".body: ", l.body, " is not a body id (the scene has ",
-                       scene.bodies().size(), " bodies)");
-    l.edge = ls[k].at("edge").get<std::size_t>();
+    l.body = bodyFrom(ls[k].at("body"), g + ".body", scene);
+    l.edge = static_cast<std::size_t>(countFrom(ls[k].at("edge"), g + ".edge"));
     const std::size_t edges = scene.body(l.body).reference().size();
     if (l.edge >= edges)
       throw inputError(g, ".edge: ", l.edge, " is not an edge of body ", l.body, " (", edges,
@@ -199,25 +243,29 @@ void restoreBody(const Json& j, Body& b, bool apply) {
   const std::string kind = j.at("kind").get<std::string>();
   if (kind != (b.isDeformable() ? "deformable" : "rigid"))
     throw inputError(f, ".kind: the checkpoint has a ", kind, " body here");
-  if (j.at("vertices").get<std::size_t>() != b.reference().size())
-    throw inputError(f, ".vertices: ", j.at("vertices").get<std::size_t>(), " in the checkpoint, ",
+  const long vertices = countFrom(j.at("vertices"), f + ".vertices");
+  if (static_cast<std::size_t>(vertices) != b.reference().size())
+    throw inputError(f, ".vertices: ", vertices, " in the checkpoint, ",
                      b.reference().size(), " in the scene");
   const bool fixed = j.at("fixed").get<bool>();
   if (b.isDeformable()) {
     const std::size_t patches = b.grain().cover.patches().size();
-    if (j.at("patches").get<std::size_t>() != patches)
-      throw inputError(f, ".patches: ", j.at("patches").get<std::size_t>(), " in the checkpoint, ",
+    const long saved = countFrom(j.at("patches"), f + ".patches");
+    if (static_cast<std::size_t>(saved) != patches)
+      throw inputError(f, ".patches: ", saved, " in the checkpoint, ",
                        patches, " in the scene (same mesh spacing?)");
     const Eigen::VectorXd mass = vectorFrom(j.at("mass"), 2 * patches, f + ".mass");
+    // The true mass of the same grain elsewhere differs by round-off.
     for (Eigen::Index i = 0; i < mass.size(); ++i)
-      if (!(mass[i] >= b.trueMass()[i]))
-        throw inputError(f, ".mass[", i, "]: ", mass[i], " is below the true mass ",
-                         b.trueMass()[i]);
+      if (!(mass[i] >= b.trueMass()[i] * (1 - 1e-12)))
+        throw inputError(f, ".mass[", i, "]: ", exactly(mass[i]), " is below the true mass ",
+                         exactly(b.trueMass()[i]));
     const Eigen::VectorXd u = vectorFrom(j.at("u"), 2 * patches, f + ".u");
     const Eigen::VectorXd v = vectorFrom(j.at("v"), 2 * patches, f + ".v");
-    const Real damping = j.at("dampingDissipation").get<Real>();
-    const Real time = j.at("time").get<Real>();
-    const auto steps = j.at("steps").get<std::size_t>();
+    const Real damping = numberFrom(j.at("dampingDissipation"), f + ".dampingDissipation");
+    const Real time = numberFrom(j.at("time"), f + ".time");
+    if (time < 0) throw inputError(f, ".time: must be >= 0 (got ", time, " s)");
+    const auto steps = static_cast<std::size_t>(countFrom(j.at("steps"), f + ".steps"));
     const bool mid = j.at("midStep").get<bool>();
     if (!apply) return;
     b.setInertia(mass);
@@ -229,16 +277,16 @@ void restoreBody(const Json& j, Body& b, bool apply) {
   } else {
     RigidState r = b.rigid();
     r.position = vec2From(j.at("position"), f + ".position");
-    r.angle = j.at("angle").get<Real>();
+    r.angle = numberFrom(j.at("angle"), f + ".angle");
     r.velocity = vec2From(j.at("velocity"), f + ".velocity");
-    r.angularVelocity = j.at("angularVelocity").get<Real>();
-    r.blocked = j.at("blocked").get<unsigned>();
+    r.angularVelocity = numberFrom(j.at("angularVelocity"), f + ".angularVelocity");
+    r.blocked = static_cast<unsigned>(countFrom(j.at("blocked"), f + ".blocked"));
     if (r.blocked & ~kBlockAll) throw inputError(f, ".blocked: bad mask ", r.blocked);
     r.appliedForce = vec2From(j.at("appliedForce"), f + ".appliedForce");
-    r.appliedTorque = j.at("appliedTorque").get<Real>();
-    r.dampingDissipation = j.at("dampingDissipation").get<Real>();
-    r.steps = j.at("steps").get<long>();
-    const Real scale = j.at("massScale").get<Real>();
+    r.appliedTorque = numberFrom(j.at("appliedTorque"), f + ".appliedTorque");
+    r.dampingDissipation = numberFrom(j.at("dampingDissipation"), f + ".dampingDissipation");
+    r.steps = countFrom(j.at("steps"), f + ".steps");
+    const Real scale = numberFrom(j.at("massScale"), f + ".massScale");
     if (!(scale >= 1)) throw inputError(f, ".massScale: must be >= 1 (got ", scale, ")");
     if (!apply) return;
     b.setMassScale(scale);
@@ -259,32 +307,49 @@ void restoreEngine(const Json& j, Engine& e, std::size_t index, const Scene& sce
     restoreCapillary(j.at("capillary"), *c, scene, f + ".capillary", apply);
   if (auto* p = dynamic_cast<PeriodicEngine*>(&e)) {
     const Json& q = j.at("periodic");
-    const long iterLast = q.at("iterLast").get<long>(), nDone = q.at("nDone").get<long>();
-    const Real virtLast = q.at("virtLast").get<Real>();
+    const long iterLast = countFrom(q.at("iterLast"), f + ".periodic.iterLast", -1);
+    const long nDone = countFrom(q.at("nDone"), f + ".periodic.nDone");
+    const Real virtLast = numberFrom(q.at("virtLast"), f + ".periodic.virtLast");
     if (apply) p->iterLast = iterLast, p->virtLast = virtLast, p->nDone = nDone;
   }
   if (auto* n = dynamic_cast<NmmIntegrator*>(&e)) {
     const Json& q = j.at("fire");
     FireState fire;
     fire.alpha = numberFrom(q.at("alpha"), f + ".fire.alpha");
-    fire.positiveSteps = q.at("positiveSteps").get<long>();
-    fire.stops = q.at("stops").get<long>();
+    fire.positiveSteps = countFrom(q.at("positiveSteps"), f + ".fire.positiveSteps");
+    fire.stops = countFrom(q.at("stops"), f + ".fire.stops");
     if (apply) n->fireState = fire;
   }
   if (auto* loop = dynamic_cast<InteractionLoop*>(&e)) {
     std::map<ContactKey, ShearHistory> histories;
-    for (const Json& c : j.at("contacts")) {
-      if (!c.is_array() || c.size() != 9) throw inputError(f, ".contacts: entries of 9 values");
-      ContactKey k{c[0].get<int>(), c[1].get<int>(), c[2].get<int>(), c[3].get<int>()};
+    const Json& contacts = j.at("contacts");
+    for (std::size_t n = 0; n < contacts.size(); ++n) {
+      const Json& c = contacts[n];
+      const std::string g = f + ".contacts[" + std::to_string(n) + "]";
+      if (!c.is_array() || c.size() != 9) throw inputError(g, ": must hold 9 values");
+      // {vertex body, vertex, edge body, edge}: ids of the scene, indices of their boundaries.
+      ContactKey k;
+      k.vertexBody = bodyFrom(c[0], g + "[0]", scene);
+      k.edgeBody = bodyFrom(c[2], g + "[2]", scene);
+      k.vertexIndex = static_cast<int>(countFrom(c[1], g + "[1]"));
+      k.edgeIndex = static_cast<int>(countFrom(c[3], g + "[3]"));
+      for (auto [body, index, at] : {std::tuple(k.vertexBody, k.vertexIndex, 1),
+                                     std::tuple(k.edgeBody, k.edgeIndex, 3)})
+        if (static_cast<std::size_t>(index) >= scene.body(body).reference().size())
+          throw inputError(g, "[", at, "]: ", index, " is not a vertex of body ", body, " (",
+                           scene.body(body).reference().size(), " vertices)");
       ShearHistory h;
-      h.shearForce = c[4].get<Real>();
-      h.tangentialPosition = c[5].get<Real>();
-      h.slip = c[6].get<Real>();
-      h.slipWork = c[7].get<Real>();
-      h.state = c[8].get<int>() == 2 ? ContactState::Sliding : ContactState::Locked;
+      h.shearForce = numberFrom(c[4], g + "[4]");
+      h.tangentialPosition = numberFrom(c[5], g + "[5]");
+      h.slip = numberFrom(c[6], g + "[6]");
+      h.slipWork = numberFrom(c[7], g + "[7]");
+      const long state = countFrom(c[8], g + "[8]");
+      if (state != 1 && state != 2)
+        throw inputError(g, "[8]: must be 1 (locked) or 2 (sliding) (got ", state, ")");
+      h.state = state == 2 ? ContactState::Sliding : ContactState::Locked;
       histories[k] = h;
     }
-    const Real slipWork = j.at("slipWork").get<Real>();
+    const Real slipWork = numberFrom(j.at("slipWork"), f + ".slipWork");
     if (j.contains("bridges") != static_cast<bool>(loop->pendularLaw))
       throw inputError(f, ".bridges: pendular law ", j.contains("bridges") ? "present" : "absent",
                        " in the checkpoint, ", loop->pendularLaw ? "present" : "absent",
@@ -293,7 +358,7 @@ void restoreEngine(const Json& j, Engine& e, std::size_t index, const Scene& sce
     if (loop->pendularLaw)
       for (const Json& p : j.at("bridges")) {
         if (!p.is_array() || p.size() != 2) throw inputError(f, ".bridges: entries of 2 ids");
-        bridges.insert({p[0].get<int>(), p[1].get<int>()});
+        bridges.insert({bodyFrom(p[0], f + ".bridges", scene), bodyFrom(p[1], f + ".bridges", scene)});
       }
     if (apply) loop->penaltyLaw().restore(histories, slipWork);
     if (apply && loop->pendularLaw) loop->pendularLaw->restoreBridges(bridges);
@@ -314,18 +379,20 @@ void restore(const Json& doc, Scene& scene, bool apply) {
   for (std::size_t i = 0; i < bodies.size(); ++i) restoreBody(bodies[i], *scene.bodies()[i], apply);
   for (std::size_t i = 0; i < engines.size(); ++i)
     restoreEngine(engines[i], *scene.engines[i], i, scene, apply);
-  const Real time = doc.at("time").get<Real>(), dt = doc.at("dt").get<Real>();
-  const long iter = doc.at("iter").get<long>();
+  const Real time = numberFrom(doc.at("time"), "time"), dt = numberFrom(doc.at("dt"), "dt");
+  if (time < 0) throw inputError("time: must be >= 0 (got ", time, " s)");
+  if (dt < 0) throw inputError("dt: must be >= 0 (got ", dt, " s; 0 = automatic)");
+  const long iter = countFrom(doc.at("iter"), "iter");
   const Json& e = doc.at("energy");
   EnergyTracker en;
-  en.kinetic = e.at("kinetic").get<Real>();
-  en.elastic = e.at("elastic").get<Real>();
-  en.contact = e.at("contact").get<Real>();
-  en.gravity = e.at("gravity").get<Real>();
-  en.damping = e.at("damping").get<Real>();
-  en.friction = e.at("friction").get<Real>();
-  en.boundaryWork = e.at("boundaryWork").get<Real>();
-  const Real unbalanced = doc.at("unbalancedForce").get<Real>();
+  en.kinetic = numberFrom(e.at("kinetic"), "energy.kinetic");
+  en.elastic = numberFrom(e.at("elastic"), "energy.elastic");
+  en.contact = numberFrom(e.at("contact"), "energy.contact");
+  en.gravity = numberFrom(e.at("gravity"), "energy.gravity");
+  en.damping = numberFrom(e.at("damping"), "energy.damping");
+  en.friction = numberFrom(e.at("friction"), "energy.friction");
+  en.boundaryWork = numberFrom(e.at("boundaryWork"), "energy.boundaryWork");
+  const Real unbalanced = numberFrom(doc.at("unbalancedForce"), "unbalancedForce");
   if (!apply) return;
   scene.time = time;
   scene.iter = iter;

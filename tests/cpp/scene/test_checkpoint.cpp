@@ -5,6 +5,8 @@
 // a damaged capillary entry, is rejected without touching it.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -204,6 +206,62 @@ TEST(Checkpoint, DamagedCapillaryEntryIsRejectedNamingTheField) {
   expectRejected("force", nlohmann::json::array({nullptr, 0.0}),
                  "engines[3].capillary.loads[0].force.x");
   expectRejected("body", 2, "engines[3].capillary.loads[0].body");
+  std::filesystem::remove(path);
+}
+
+TEST(Checkpoint, EveryDamagedFieldIsRejectedByNameAndLeavesTheSceneUntouched) {
+  // iter -5 or 1e30 (a float cast to an integer: undefined), time -1 or 1e308, displacements of
+  // 1e300, masses of 1e308 and body ids of 99 or -7 used to be accepted.
+  const auto path = std::filesystem::temp_directory_path() / "capnmm_checkpoint_fields.json";
+  Scene a;
+  bridge(a)->suction = kTs / (0.4 * kR);
+  a.run(10);
+  saveCheckpoint(a, path.string());
+  std::ifstream in(path);
+  const nlohmann::json good = nlohmann::json::parse(in);
+
+  Scene b;
+  auto cap = bridge(b);
+  cap->suction = kTs / (0.4 * kR);
+  b.run(3);
+  const std::vector<Real> before = snapshot(b);
+  const Real timeBefore = b.time;
+  int rejected = 0;
+  auto expectRejected = [&](const std::string& pointer, const nlohmann::json& value,
+                            const std::string& field) {
+    nlohmann::json bad = good;
+    bad[nlohmann::json::json_pointer(pointer)] = value;
+    std::ofstream(path) << bad.dump();
+    try {
+      loadCheckpoint(b, path.string());
+      ADD_FAILURE() << pointer << " = " << value.dump() << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field + ": "), std::string::npos)
+          << pointer << " = " << value.dump() << ": " << e.what();
+      ++rejected;
+    }
+    EXPECT_EQ(snapshot(b), before) << pointer;
+    EXPECT_EQ(b.iter, 3) << pointer;
+    EXPECT_EQ(b.time, timeBefore) << pointer;
+    EXPECT_EQ(cap->updates(), 1) << pointer;
+  };
+  expectRejected("/iter", -5, "iter");
+  expectRejected("/iter", 1e30, "iter");
+  expectRejected("/iter", 2.5, "iter");
+  expectRejected("/time", -1.0, "time");
+  expectRejected("/time", 1e308, "time");
+  expectRejected("/dt", -1.0, "dt");
+  expectRejected("/energy/kinetic", nullptr, "energy.kinetic");
+  expectRejected("/unbalancedForce", 1e300, "unbalancedForce");
+  expectRejected("/bodies/0/u/0", 1e300, "bodies[0].u[0]");
+  expectRejected("/bodies/0/mass/0", 1e308, "bodies[0].mass[0]");
+  expectRejected("/bodies/0/steps", -3, "bodies[0].steps");
+  expectRejected("/bodies/0/time", -1.0, "bodies[0].time");
+  expectRejected("/bodies/0/patches", 1e30, "bodies[0].patches");
+  expectRejected("/engines/3/capillary/loads/0/body", 99, "engines[3].capillary.loads[0].body");
+  expectRejected("/engines/3/capillary/loads/0/body", -7, "engines[3].capillary.loads[0].body");
+  expectRejected("/engines/3/capillary/updates", -1, "engines[3].capillary.updates");
+  std::printf("%d damaged checkpoints rejected by name, the scene untouched\n", rejected);
   std::filesystem::remove(path);
 }
 
