@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -365,6 +366,27 @@ void restoreEngine(const Json& j, Engine& e, std::size_t index, const Scene& sce
   }
 }
 
+Json sceneJson(const Scene& scene) {
+  Json doc;
+  doc["format"] = kFormat;
+  doc["version"] = kVersion;
+  doc["time"] = scene.time;
+  doc["iter"] = scene.iter;
+  doc["dt"] = scene.timeStepFixed() ? scene.timeStep() : 0.0;
+  const EnergyTracker& e = scene.energy;
+  doc["energy"] = {{"kinetic", e.kinetic},          {"elastic", e.elastic},
+                   {"contact", e.contact},          {"gravity", e.gravity},
+                   {"damping", e.damping},          {"friction", e.friction},
+                   {"boundaryWork", e.boundaryWork}};
+  doc["unbalancedForce"] = scene.unbalancedForce;
+  doc["bodies"] = Json::array();
+  for (const auto& b : scene.bodies()) doc["bodies"].push_back(bodyJson(*b));
+  doc["engines"] = Json::array();
+  for (std::size_t i = 0; i < scene.engines.size(); ++i)
+    doc["engines"].push_back(engineJson(*scene.engines[i], i));
+  return doc;
+}
+
 void restore(const Json& doc, Scene& scene, bool apply) {
   if (doc.value("format", "") != kFormat || doc.value("version", 0) != kVersion)
     throw inputError("format: not a ", kFormat, " version ", kVersion, " file");
@@ -404,24 +426,7 @@ void restore(const Json& doc, Scene& scene, bool apply) {
 }  // namespace
 
 void saveCheckpoint(const Scene& scene, const std::string& path) {
-  Json doc;
-  doc["format"] = kFormat;
-  doc["version"] = kVersion;
-  doc["time"] = scene.time;
-  doc["iter"] = scene.iter;
-  doc["dt"] = scene.timeStepFixed() ? scene.timeStep() : 0.0;
-  const EnergyTracker& e = scene.energy;
-  doc["energy"] = {{"kinetic", e.kinetic},          {"elastic", e.elastic},
-                   {"contact", e.contact},          {"gravity", e.gravity},
-                   {"damping", e.damping},          {"friction", e.friction},
-                   {"boundaryWork", e.boundaryWork}};
-  doc["unbalancedForce"] = scene.unbalancedForce;
-  doc["bodies"] = Json::array();
-  for (const auto& b : scene.bodies()) doc["bodies"].push_back(bodyJson(*b));
-  doc["engines"] = Json::array();
-  for (std::size_t i = 0; i < scene.engines.size(); ++i)
-    doc["engines"].push_back(engineJson(*scene.engines[i], i));
-  writeFileAtomic(path, doc.dump());
+  writeFileAtomic(path, sceneJson(scene).dump());
 }
 
 void loadCheckpoint(Scene& scene, const std::string& path) {
@@ -434,7 +439,20 @@ void loadCheckpoint(Scene& scene, const std::string& path) {
   } catch (const Json::exception& e) {
     throw inputError("path: '", path, "' is not a valid checkpoint (", e.what(), ")");
   }
-  restore(doc, scene, true);
+  // What the checking pass cannot see (a dt above the critical step of the masses being loaded)
+  // fails while applying: then the scene goes back to its state before the load. A scene whose
+  // state cannot be written (not finite) is loaded without that way back.
+  std::optional<Json> previous;
+  try {
+    previous = sceneJson(scene);
+  } catch (const InputError&) {
+  }
+  try {
+    restore(doc, scene, true);
+  } catch (const InputError&) {
+    if (previous) restore(*previous, scene, true);
+    throw;
+  }
 }
 
 }  // namespace capnmm

@@ -251,6 +251,7 @@ TEST(Checkpoint, EveryDamagedFieldIsRejectedByNameAndLeavesTheSceneUntouched) {
   expectRejected("/time", -1.0, "time");
   expectRejected("/time", 1e308, "time");
   expectRejected("/dt", -1.0, "dt");
+  expectRejected("/dt", 1.0, "dt");  // above the critical step: found while applying, undone
   expectRejected("/energy/kinetic", nullptr, "energy.kinetic");
   expectRejected("/unbalancedForce", 1e300, "unbalancedForce");
   expectRejected("/bodies/0/u/0", 1e300, "bodies[0].u[0]");
