@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Figures of doc/theory.md §11 (NMM mechanics), drawn from the C++ code and checked.
 
 Run:

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Figures of doc/theory.md, drawn from the solver's own output.
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/theory_figures.py [--out DIR]

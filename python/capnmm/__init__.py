@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """capnmm: 2D NMM grains and capillary water on convex polygon bodies, in YADE's idiom.
 
     from capnmm import O, Polygon, CapillaryEngine

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Input checks shared by the Python front end; every failure is a ValueError naming the field."""
 
 import math

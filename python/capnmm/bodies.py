@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Bodies in YADE's idiom: ``O.bodies.append(Polygon(vertices, contactAngle=0.0, wall=False))``.
 
 A Polygon is a rigid body: fixed unless blockedDOFs frees some of x, y, Z (rotation). Deformable

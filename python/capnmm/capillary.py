@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Capillary water in YADE's idiom (``CapillaryEngine``) and as a function (``solve_capillary``).
 
 SI units: radius [m], suction [Pa], areas [m^2], surface tension [N/m], forces [N/m].

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """NMM mechanics in YADE's idiom: materials, deformable grains, engines.
 
     from capnmm import O, GrainMat, Grain, Polygon, ForceResetter, AabbCollider, \\

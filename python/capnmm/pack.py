@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Soil skeletons: random convex polygon grains with a target grading, packed into a box to a
 target porosity.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Data recording in the manner of YADE's ``yade.plot``: ``addData(**values)`` from a PyRunner,
 ``saveDataTxt(path)`` for a table, ``data`` for the columns.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """A YADE-like scene: ``O.bodies``, ``O.engines``, ``O.run(n)``, ``O.reset()``.
 
 The steps run in the C++ core (capnmm._capnmm.Scene); Python engines (callables taking the

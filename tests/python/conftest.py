@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Shared fixtures for the Python tests: the CLI path, running a script, small geometries."""
 
 import os

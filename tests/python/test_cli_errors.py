@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The CLI rejects bad usage and bad input with exit code 2 and a message naming the field."""
 
 import json

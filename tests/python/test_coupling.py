@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The capillary engine inside the mechanical engine list: with fixed grains (Case 1's mode) the
 full loop gives the stand-alone solve's water exactly, and the water's forces reach the grains'
 patches: a bridge between two free grains pulls them together with equal and opposite forces,

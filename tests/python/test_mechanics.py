@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """NMM mechanics from Python: a scene of grains, walls and engines built and run in YADE's idiom,
 checked against physical laws (equilibrium, energy, Newton), plus output and bad input."""
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Tests of scripts/nmm_figures.py and the NMM bindings it draws from.
 
 Run:

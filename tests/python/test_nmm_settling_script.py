@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """scripts/nmm_settling.py --quick: the settling example runs, reaches rest with the floor
 carrying the weight (its own check, repeated here from results.json) and writes its outputs."""
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """capnmm.pack: skeletons of specimens A and B (0.55 x 0.6 mm, porosity 21 %, d50 = 0.053 mm,
 d60/d10 = 2.7 and 1.3) meet the targets of issue 5 (porosity within 1 percentage point, d50
 within 5 %, d60/d10 within 10 %), have convex grains inside the box with no overlaps, are

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The pairwise pendular capillary law from Python: the bridge force of an isolated pair of
 36-gons against the closed form of doc/derivations.md section 1 (reference_geometry.disk_pair,
 independent of the C++), rupture at the closed-form gap as a pulled body separates, momentum

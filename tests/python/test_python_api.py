@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The Python front end: validation (ValueError naming the field), a real solve, YADE idiom."""
 
 import math

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """scripts/skeleton_gsd.py --quick: the skeletons of specimens A and B pass the script's own
 check (porosity, d50, d60/d10 targets) and its outputs are written, also with --size feret_max;
 results.json agrees with the targets it claims to meet, and its contact statistics agree with

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """doc/theory.md's figures build, and the centre-trajectory bindings they use are right."""
 
 import math

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Per-engine timing from Python (YADE's O.timingEnabled, engine.execTime [ns], execCount)."""
 
 import pytest

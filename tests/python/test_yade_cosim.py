@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """capnmm.yade.CoSimulation in real YADE (Debian's yade, no mocks): YADE bodies as capnmm walls,
 moved by YADE's engines, capnmm's contact forces returned through O.forces. Each test runs
 tests/python/yade_scripts/cosim_checks.py MODE in `yade -n -x` and checks physics. Skipped

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Packings between YADE and capnmm (capnmm.yade_exchange): disks -> regular n-gons by the
 documented size rules (closed-form areas, centres kept, no overlaps), input errors, and in real
 YADE (no mocks; skipped where YADE is absent): a yade.pack 2D cloud -> capnmm grains, and a

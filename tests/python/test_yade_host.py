@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """capnmm next to real YADE (Debian's yade, no mocks): capnmm imported and stepped inside
 `yade -n -x`, its clock in lock step with YADE's, both checked against physics; and capnmm
 imported beside `import yade` in plain /usr/bin/python3. Skipped where YADE is not installed

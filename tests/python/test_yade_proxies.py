@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """capnmm bodies as YADE proxy prisms (capnmm.yade_proxies), in real YADE (no mocks): proxies
 never collide, keep their ids when refreshed, and what yade.export writes (VTK and text) is
 each body's current, deformed boundary extruded over the slice thickness. Skipped where YADE
