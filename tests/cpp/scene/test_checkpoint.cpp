@@ -266,5 +266,42 @@ TEST(Checkpoint, EveryDamagedFieldIsRejectedByNameAndLeavesTheSceneUntouched) {
   std::filesystem::remove(path);
 }
 
+TEST(Checkpoint, DamagedContactHistoryIsRejectedByNameAndLeavesTheSceneUntouched) {
+  // Contact keys are ids of the scene's bodies and indices of their boundaries; states are 1
+  // (locked) or 2 (sliding).
+  const auto path = std::filesystem::temp_directory_path() / "capnmm_checkpoint_contacts.json";
+  Scene a;
+  build(a);
+  a.run(3000);
+  saveCheckpoint(a, path.string());
+  std::ifstream in(path);
+  const nlohmann::json good = nlohmann::json::parse(in);
+  std::size_t loop = 0;
+  while (!good.at("engines").at(loop).contains("contacts")) ++loop;
+  ASSERT_GT(good["engines"][loop]["contacts"].size(), 0u);
+
+  Scene b;
+  build(b);
+  b.run(100);
+  const std::vector<Real> before = snapshot(b);
+  const std::string f = "engines[" + std::to_string(loop) + "].contacts[0]";
+  for (const auto& [at, value] : std::vector<std::pair<int, nlohmann::json>>{
+           {0, 99}, {2, -7}, {1, 1e6}, {3, 1000000}, {4, nullptr}, {8, 5}, {8, 1.5}}) {
+    nlohmann::json bad = good;
+    bad["engines"][loop]["contacts"][0][static_cast<std::size_t>(at)] = value;
+    std::ofstream(path) << bad.dump();
+    const std::string field = f + "[" + std::to_string(at) + "]";
+    try {
+      loadCheckpoint(b, path.string());
+      ADD_FAILURE() << field << " = " << value.dump() << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field + ": "), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(snapshot(b), before) << field;
+    EXPECT_EQ(b.iter, 100) << field;
+  }
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace capnmm
