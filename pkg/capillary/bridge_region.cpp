@@ -29,6 +29,12 @@ Real roundOffPad(const ConvexPolygon& p, const ConvexPolygon& q) {
   return 1e-12 * m;
 }
 
+// The point of segment ab closest to v.
+Vec2 closestOnSegment(const Vec2& v, const Vec2& a, const Vec2& b) {
+  const Vec2 e = b - a;
+  return a + std::clamp((v - a).dot(e) / e.squaredNorm(), Real(0), Real(1)) * e;
+}
+
 // The squared distance [m^2] of the closest vertex-edge pair of p's vertices against q's edges,
 // if below `best`: vertices are visited nearest q's box first, and a vertex or edge is skipped
 // when its box distance exceeds the best distance so far by more than `pad`.
@@ -51,9 +57,7 @@ Real closestVertexEdgeDistance(const ConvexPolygon& p, const ConvexPolygon& q, R
       const Vec2& a = q.vertex(j);
       const Vec2& b = q.vertex(j + 1);
       if (Aabb::ofSegment(a, b).squaredDistance(v) > limit) continue;
-      const Vec2 e = b - a;
-      const Real t = std::clamp((v - a).dot(e) / e.squaredNorm(), Real(0), Real(1));
-      const Real d = (v - (a + t * e)).squaredNorm();
+      const Real d = (v - closestOnSegment(v, a, b)).squaredNorm();
       if (d < best) best = d, limit = bound();
     }
   }
@@ -72,9 +76,7 @@ std::optional<std::pair<NeckPoint, Real>> firstVertexEdgeWithin(
       const Vec2& a = q.vertex(j);
       const Vec2& b = q.vertex(j + 1);
       if (Aabb::ofSegment(a, b).squaredDistance(v) > limit) continue;
-      const Vec2 e = b - a;
-      const Real t = std::clamp((v - a).dot(e) / e.squaredNorm(), Real(0), Real(1));
-      const Vec2 c = a + t * e;
+      const Vec2 c = closestOnSegment(v, a, b);
       const Real d = (v - c).squaredNorm();
       if (d > limit) continue;
       const Real sv = pw.atVertex(i), sc = qw.atEdgePoint(j, c);

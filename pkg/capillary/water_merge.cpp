@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
+#include "capillary/union_find.hpp"
 #include "capillary/water_forces.hpp"
 #include "capillary/water_model.hpp"
 #include "geometry/aabb_grid.hpp"
@@ -88,34 +90,24 @@ WaterModel::FinalWater WaterModel::finalWater(const Distribution& d) const {
   for (std::size_t i = 0; i < d.drained.size(); ++i)
     addPiece(kDrainedKind + static_cast<long long>(i), {d.drained[i]}, true);
 
-  // Groups: pieces joined through overlapping grown boxes (union-find), in the order of their
-  // first piece.
+  // Groups: pieces joined through overlapping grown boxes, in the order of their first piece.
   std::vector<Aabb> boxes;
   for (const Piece& p : pieces) boxes.push_back(p.box);
-  std::vector<std::size_t> parent(pieces.size());
-  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
-  auto root = [&](std::size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
+  std::vector<int> parent(pieces.size());
+  std::iota(parent.begin(), parent.end(), 0);
   if (!pieces.empty())
-    for (auto [i, j] : AabbGrid(boxes, suggestedCellSize(boxes, 0)).overlappingPairs()) {
-      const std::size_t a = root(static_cast<std::size_t>(i)), b = root(static_cast<std::size_t>(j));
-      parent[std::max(a, b)] = std::min(a, b);
-    }
-  std::vector<std::vector<std::size_t>> groups(pieces.size());
-  for (std::size_t i = 0; i < pieces.size(); ++i) groups[root(i)].push_back(i);
-  for (const std::vector<std::size_t>& group : groups) {
-    if (group.empty()) continue;
+    for (auto [i, j] : AabbGrid(boxes, suggestedCellSize(boxes, 0)).overlappingPairs())
+      join(parent, i, j);
+  for (const std::vector<int>& group : groups(parent)) {
     std::vector<long long> key;
-    for (std::size_t i : group) key.push_back(pieces[i].key);
+    for (int i : group) key.push_back(pieces[static_cast<std::size_t>(i)].key);
     auto [it, fresh] = d.finalGroups.try_emplace(std::move(key));
     if (fresh) {
       IntPaths water, taken;
       // The bodies and contact bands near a piece of water (the group's box can span many).
       std::vector<int> bodies, bands;
-      for (std::size_t i : group) {
-        const Piece& p = pieces[i];
+      for (int i : group) {
+        const Piece& p = pieces[static_cast<std::size_t>(i)];
         IntPaths& to = p.takes ? taken : water;
         to.insert(to.end(), p.paths.begin(), p.paths.end());
         if (p.takes) continue;
@@ -350,9 +342,9 @@ IntPaths WaterModel::reachedAir(const IntPaths& air, const IntPaths& water, Real
   const Aabb box = frame_->box(air).inflated(2 * radius);
   IntPaths keepOut;
   for (int k : bodyGrid_->query(box)) {
-    const CapillaryBody& body = bodies_[static_cast<std::size_t>(k)];
-    const double reach = units * std::max(std::cos(body.contactAngle), 1e-3);
-    for (auto& p : offsetRound({frame_->toPath(body.shape.vertices())}, reach, sagitta))
+    const double reach =
+        units * std::max(std::cos(bodies_[static_cast<std::size_t>(k)].contactAngle), 1e-3);
+    for (auto& p : offsetRound({bodyPaths_[static_cast<std::size_t>(k)]}, reach, sagitta))
       keepOut.push_back(std::move(p));
   }
   const IntPaths window = {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 
+#include "capillary/union_find.hpp"
 #include "capillary/water_forces.hpp"
 
 namespace capnmm {
@@ -64,6 +65,7 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
   for (const auto& b : boxes) grown.push_back(b.inflated(0.5 * cell));
   std::vector<PairNeck> gaps;
   std::vector<std::pair<int, int>> gapPairs;
+  std::vector<Aabb> bandBoxes;
   for (auto [i, j] : AabbGrid(grown, cell).overlappingPairs()) {
     const PairNeck& n = neck(i, j);
     if (!n.overlapping) gaps.push_back(n), gapPairs.emplace_back(i, j);
@@ -81,12 +83,12 @@ WaterModel::WaterModel(const std::vector<CapillaryBody>& bodies, const Capillary
       IntPaths band = thicken(zone, 2 * kThroatSlitHalfWidth);
       band.push_back(zone);
       contactBands_.push_back(unite(band));
-      contactBandBoxes_.push_back(frame_->box(contactBands_.back()));
+      bandBoxes.push_back(frame_->box(contactBands_.back()));
     }
   }
   // The band between faces closer than the contact tolerance is neither water nor air.
-  bandGrid_ = std::make_unique<AabbGrid>(contactBandBoxes_,
-                                         suggestedCellSize(contactBandBoxes_, 1e-6 * lengthScale_));
+  bandGrid_ =
+      std::make_unique<AabbGrid>(bandBoxes, suggestedCellSize(bandBoxes, 1e-6 * lengthScale_));
   if (!contactBands_.empty()) {
     IntPaths bands;
     for (const IntPaths& band : contactBands_) bands.insert(bands.end(), band.begin(), band.end());
@@ -207,32 +209,6 @@ bool stretchesOverlap(const WetStretch& a, const WetStretch& b, const BoundaryWa
 bool meniscusInside(const Meniscus& m, const Bridge& other) {
   return std::any_of(m.arcSamples.begin(), m.arcSamples.end(),
                      [&](const Vec2& p) { return other.contains(p); });
-}
-
-int findRoot(std::vector<int>& parent, int i) {
-  while (parent[static_cast<std::size_t>(i)] != i)
-    i = parent[static_cast<std::size_t>(i)] =
-        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
-  return i;
-}
-
-void join(std::vector<int>& parent, int a, int b) {
-  a = findRoot(parent, a), b = findRoot(parent, b);
-  if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
-}
-
-std::vector<std::vector<int>> groups(std::vector<int>& parent) {
-  std::vector<std::vector<int>> out;
-  std::vector<int> slot(parent.size(), -1);
-  for (int i = 0; i < static_cast<int>(parent.size()); ++i) {
-    const int r = findRoot(parent, i);
-    if (slot[static_cast<std::size_t>(r)] < 0) {
-      slot[static_cast<std::size_t>(r)] = static_cast<int>(out.size());
-      out.emplace_back();
-    }
-    out[static_cast<std::size_t>(slot[static_cast<std::size_t>(r)])].push_back(i);
-  }
-  return out;
 }
 
 }  // namespace

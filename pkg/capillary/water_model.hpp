@@ -180,8 +180,7 @@ class WaterModel {
   IntPaths contactCuts_;  ///< slits across the ends of every contact: air does not pass there
   /// Per contact, its zone and a band of a slit's width along both faces: never water.
   std::vector<IntPaths> contactBands_;
-  std::vector<Aabb> contactBandBoxes_;  ///< of each contact band [m]
-  std::unique_ptr<AabbGrid> bandGrid_;  ///< over contactBandBoxes_
+  std::unique_ptr<AabbGrid> bandGrid_;  ///< over the contact bands' boxes
   IntPaths bodyPaths_;                  ///< each body on the frame's grid
   std::unique_ptr<ConvexPolygon> domainShape_;
   std::unique_ptr<PoreCells> cells_;
