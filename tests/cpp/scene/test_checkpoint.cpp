@@ -172,46 +172,10 @@ TEST(Checkpoint, CapillaryRunWithVolumeControlResumesBitForBitBetweenUpdates) {
   expectCapillaryResume([](CapillaryEngine& c) { c.waterArea = 0.05 * kR * kR; });
 }
 
-TEST(Checkpoint, DamagedCapillaryEntryIsRejectedNamingTheField) {
-  const auto path = std::filesystem::temp_directory_path() / "capnmm_capillary_damaged.json";
-  Scene a;
-  bridge(a)->suction = kTs / (0.4 * kR);
-  a.run(10);
-  saveCheckpoint(a, path.string());
-  std::ifstream in(path);
-  const nlohmann::json good = nlohmann::json::parse(in);
-  ASSERT_GT(good.at("engines").at(3).at("capillary").at("loads").size(), 0u);
-
-  Scene b;
-  auto cap = bridge(b);
-  cap->suction = kTs / (0.4 * kR);
-  b.run(3);
-  const std::vector<Real> before = snapshot(b);
-  auto expectRejected = [&](const std::string& member, const nlohmann::json& value,
-                            const std::string& field) {
-    nlohmann::json bad = good;
-    bad["engines"][3]["capillary"]["loads"][0][member] = value;
-    std::ofstream(path) << bad.dump();
-    try {
-      loadCheckpoint(b, path.string());
-      ADD_FAILURE() << "damaged " << field << " accepted";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(field + ": "), std::string::npos) << e.what();
-    }
-    EXPECT_EQ(snapshot(b), before);
-    EXPECT_EQ(b.iter, 3);
-    EXPECT_EQ(cap->updates(), 1);
-  };
-  // A NaN is written as null.
-  expectRejected("force", nlohmann::json::array({nullptr, 0.0}),
-                 "engines[3].capillary.loads[0].force.x");
-  expectRejected("body", 2, "engines[3].capillary.loads[0].body");
-  std::filesystem::remove(path);
-}
-
 TEST(Checkpoint, EveryDamagedFieldIsRejectedByNameAndLeavesTheSceneUntouched) {
   // iter -5 or 1e30 (a float cast to an integer: undefined), time -1 or 1e308, displacements of
-  // 1e300, masses of 1e308 and body ids of 99 or -7 used to be accepted.
+  // 1e300, masses of 1e308 and body ids of 99 or -7 used to be accepted; damaged capillary loads
+  // were already refused.
   const auto path = std::filesystem::temp_directory_path() / "capnmm_checkpoint_fields.json";
   Scene a;
   bridge(a)->suction = kTs / (0.4 * kR);
@@ -219,6 +183,7 @@ TEST(Checkpoint, EveryDamagedFieldIsRejectedByNameAndLeavesTheSceneUntouched) {
   saveCheckpoint(a, path.string());
   std::ifstream in(path);
   const nlohmann::json good = nlohmann::json::parse(in);
+  ASSERT_GT(good.at("engines").at(3).at("capillary").at("loads").size(), 0u);
 
   Scene b;
   auto cap = bridge(b);
@@ -259,6 +224,10 @@ TEST(Checkpoint, EveryDamagedFieldIsRejectedByNameAndLeavesTheSceneUntouched) {
   expectRejected("/bodies/0/steps", -3, "bodies[0].steps");
   expectRejected("/bodies/0/time", -1.0, "bodies[0].time");
   expectRejected("/bodies/0/patches", 1e30, "bodies[0].patches");
+  // A NaN is written as null.
+  expectRejected("/engines/3/capillary/loads/0/force",
+                 nlohmann::json::array({nullptr, 0.0}), "engines[3].capillary.loads[0].force.x");
+  expectRejected("/engines/3/capillary/loads/0/body", 2, "engines[3].capillary.loads[0].body");
   expectRejected("/engines/3/capillary/loads/0/body", 99, "engines[3].capillary.loads[0].body");
   expectRejected("/engines/3/capillary/loads/0/body", -7, "engines[3].capillary.loads[0].body");
   expectRejected("/engines/3/capillary/updates", -1, "engines[3].capillary.updates");
